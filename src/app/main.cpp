@@ -1,0 +1,33 @@
+#include <iostream>
+
+#include "commands.hpp"
+#include "naowalk/common/error.hpp"
+
+namespace naowalk::app {
+
+int Main(int argc, char** argv) {
+  CLI::App root{
+      "naowalk: a NAO walking simulator (Bullet) running the LIPM walk of \"A walk for the Nao\"."};
+  root.require_subcommand(1);
+  int exit_code = kExitOk;
+  // Subcommands register here.
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return root.exit(e);  // --help
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "naowalk: " << e.what() << " (see naowalk --help)\n";
+    return kExitBadInput;
+  } catch (const InputError& e) {
+    std::cerr << "naowalk: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "naowalk: error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  return exit_code;
+}
+
+}  // namespace naowalk::app
+
+int main(int argc, char** argv) { return naowalk::app::Main(argc, argv); }

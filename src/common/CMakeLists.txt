@@ -1,0 +1,1 @@
+naowalk_module(common SOURCES error.cpp DEPS Eigen3::Eigen)

@@ -1,0 +1,42 @@
+# Sourced by tools/walk and tools/test: install missing Debian packages, configure and build.
+# Idempotent: a second run installs nothing and rebuilds only what changed.
+set -euo pipefail
+
+NAOWALK_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+NAOWALK_BUILD="${NAOWALK_BUILD:-$NAOWALK_ROOT/build}"
+
+naowalk_missing_packages() {
+  local pkg missing=()
+  while read -r pkg; do
+    [[ -z "$pkg" || "$pkg" == \#* ]] && continue
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done < "$NAOWALK_ROOT/tools/debian-packages.txt"
+  echo "${missing[@]:-}"
+}
+
+naowalk_install_packages() {
+  local missing
+  missing="$(naowalk_missing_packages)"
+  [[ -z "$missing" ]] && return 0
+  if [[ "$(id -u)" != 0 ]]; then
+    echo "naowalk: missing Debian packages; run this, then try again:" >&2
+    echo "  sudo apt-get update && sudo apt-get install -y --no-install-recommends $missing" >&2
+    exit 2
+  fi
+  echo "naowalk: installing $missing" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends $missing >/dev/null
+}
+
+naowalk_build() {
+  mkdir -p "$NAOWALK_BUILD"
+  local log="$NAOWALK_BUILD/build.log"
+  if ! { cmake -S "$NAOWALK_ROOT" -B "$NAOWALK_BUILD" -DCMAKE_BUILD_TYPE=Release &&
+         cmake --build "$NAOWALK_BUILD" -j "$(nproc)"; } >"$log" 2>&1; then
+    grep -v -E '^\[ *[0-9]+%\]' "$log" | tail -n 60 >&2
+    echo "naowalk: build failed (full log: $log)" >&2
+    exit 1
+  fi
+}
