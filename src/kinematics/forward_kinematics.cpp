@@ -7,6 +7,12 @@
 
 namespace naowalk::kinematics {
 
+ChainData::ChainData() {
+  for (Iso3& X : X_base_joint) {
+    X.setIdentity();
+  }
+}
+
 void ForwardKinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q,
                        ChainData& data) {
   RequireInput(q.size() == chain.variable_count(), "joint vector size",
@@ -34,7 +40,6 @@ void ForwardKinematics(const Chain& chain, const Eigen::Ref<const Eigen::VectorX
       X.linear().col(2) = c2;
       X.translation() = p_prev + joint.dh.a * c0 + joint.dh.d * c2;
     }
-    X.makeAffine();
     R_prev = X.linear();
     p_prev = X.translation();
   }

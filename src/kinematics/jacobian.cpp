@@ -29,11 +29,21 @@ void PoseJacobian(const Chain& chain, const ChainData& data, int k_ee, const Vec
                   Eigen::Ref<Eigen::Matrix<double, 7, Eigen::Dynamic>> Jr) {
   RequireInput(Jr.cols() == chain.variable_count(), "pose Jacobian column count",
                "the chain's variable count", static_cast<double>(Jr.cols()));
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxChainVariables> J(6, Jr.cols());
-  GeometricJacobian(chain, data, k_ee, J);
-  // Eq. 61.
-  Jr.topRows<3>() = J.topRows<3>();
-  Jr.bottomRows<4>().noalias() = QuaternionRateMatrix(r) * J.bottomRows<3>();
+  // Eq. 61 applied column by column to eq. 57: [z_i x (o_ee - o_i); H(r) z_i].
+  Jr.setZero();
+  const Eigen::Matrix<double, 4, 3> H = QuaternionRateMatrix(r);
+  const Vec3 o_ee = EndEffectorPose(chain, data, k_ee).translation();
+  const int count = chain.end_effector_joint_count(k_ee);
+  for (int i = 0; i < count; ++i) {
+    const ChainJoint& joint = chain.joint(i);
+    if (joint.type == JointType::kStatic) {
+      continue;
+    }
+    const Iso3& X = data.X_base_joint[static_cast<std::size_t>(i)];
+    const Vec3 z = X.linear().col(2);
+    Jr.col(joint.variable).head<3>() += z.cross(o_ee - X.translation());
+    Jr.col(joint.variable).tail<4>() += H * z;
+  }
 }
 
 }  // namespace naowalk::kinematics

@@ -11,6 +11,7 @@ namespace naowalk::kinematics {
 // Workspace filled by ForwardKinematics: the pose of every joint frame in the chain's base frame.
 // Fixed-size, so it can live on the stack; filling it never allocates.
 struct ChainData {
+  ChainData();  // every pose starts at the identity
   // X_base_joint[i]: pose of the frame after joint i, in the base frame (eq. 53 partial products).
   std::array<Iso3, kMaxChainJoints> X_base_joint;
 };

@@ -1,0 +1,227 @@
+#include "naowalk/ik/foot_to_foot_ik.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "allocation_counter.hpp"
+#include "kinematics/kinematics_test_support.hpp"
+#include "naowalk/common/error.hpp"
+#include "naowalk/kinematics/nao_legs.hpp"
+
+namespace nk = naowalk::kinematics;
+namespace ni = naowalk::ik;
+using naowalk::Foot;
+using naowalk::Iso3;
+using naowalk::LegAngles;
+using naowalk::testing::RotationAngle;
+using naowalk::testing::SeededRng;
+using naowalk::testing::Uniform;
+
+namespace {
+
+// Leg angles uniform within LegJointLimits(), both HipYawPitch equal.
+LegAngles RandomAnglesWithinLimits(std::mt19937_64& rng) {
+  const nk::JointLimits& limits = nk::LegJointLimits();
+  LegAngles q;
+  for (int i = 0; i < naowalk::kLegJointCount; ++i) {
+    q(i) = Uniform(rng, limits.lower(i), limits.upper(i));
+  }
+  q(6) = q(0);
+  return q;
+}
+
+// Largest position (m) and rotation (rad) error of FootToFootFk(support, q) against the targets.
+std::pair<double, double> PoseErrors(Foot support, const LegAngles& q,
+                                     const nk::FootToFootPoses& target) {
+  const nk::FootToFootPoses poses = nk::FootToFootFk(support, q);
+  const double position =
+      std::max((poses.X_S_torso.translation() - target.X_S_torso.translation()).norm(),
+               (poses.X_S_swing.translation() - target.X_S_swing.translation()).norm());
+  const double rotation =
+      std::max(RotationAngle(poses.X_S_torso.linear(), target.X_S_torso.linear()),
+               RotationAngle(poses.X_S_swing.linear(), target.X_S_swing.linear()));
+  return {position, rotation};
+}
+
+bool WithinLimits(const LegAngles& q) {
+  const nk::JointLimits& limits = nk::LegJointLimits();
+  return (q.array() >= limits.lower.array()).all() && (q.array() <= limits.upper.array()).all();
+}
+
+struct RoundTripStats {
+  int successes = 0;
+  long iterations = 0;
+  int outside_limits = 0;
+  int unequal_hip_yaw_pitch = 0;
+  int non_finite = 0;
+};
+
+// 10,000 FK(q*) -> IK from q* + N(0, 0.1 rad) -> FK round trips, support foot alternating; the
+// same seeded q* and starts for every method.
+RoundTripStats RoundTrips(ni::IkMethod method, const ni::IkOptions& options) {
+  auto rng = SeededRng(120);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  ni::FootToFootIk ik;
+  RoundTripStats stats;
+  constexpr int kTrips = 10000;
+  for (int n = 0; n < kTrips; ++n) {
+    const Foot support = n % 2 == 0 ? Foot::kLeft : Foot::kRight;
+    const LegAngles q_star = RandomAnglesWithinLimits(rng);
+    LegAngles q0 = q_star;
+    for (int i = 0; i < naowalk::kLegJointCount; ++i) {
+      q0(i) += noise(rng);
+    }
+    q0(6) = q0(0);
+    const nk::FootToFootPoses target = nk::FootToFootFk(support, q_star);
+    const ni::IkResult result =
+        ik.Solve(support, target.X_S_torso, target.X_S_swing, q0, method, options);
+    stats.iterations += result.iterations;
+    if (!result.q.allFinite() || !std::isfinite(result.residual)) {
+      ++stats.non_finite;
+      continue;
+    }
+    stats.outside_limits += WithinLimits(result.q) ? 0 : 1;
+    stats.unequal_hip_yaw_pitch += result.q(0) == result.q(6) ? 0 : 1;
+    const auto [position_error, rotation_error] = PoseErrors(support, result.q, target);
+    stats.successes += position_error < 1e-8 && rotation_error < 1e-8 ? 1 : 0;
+  }
+  std::printf("ik round trips %s%s: success %.2f %%, mean iterations %.1f\n",
+              ni::ToString(method),
+              method == ni::IkMethod::kLevenbergMarquardt && !options.respect_joint_limits
+                  ? " (joint limits off)"
+                  : "",
+              100.0 * stats.successes / kTrips, static_cast<double>(stats.iterations) / kTrips);
+  return stats;
+}
+
+}  // namespace
+
+TEST_CASE("Levenberg-Marquardt round trips: >= 99 % within 1e-8 m and rad, inside limits",
+          "[ik]") {
+  const RoundTripStats stats = RoundTrips(ni::IkMethod::kLevenbergMarquardt, ni::IkOptions{});
+  REQUIRE(stats.successes >= 9900);
+  REQUIRE(stats.outside_limits == 0);
+  REQUIRE(stats.unequal_hip_yaw_pitch == 0);
+  REQUIRE(stats.non_finite == 0);
+}
+
+TEST_CASE("Levenberg-Marquardt round trips without joint limits", "[ik]") {
+  ni::IkOptions options;
+  options.respect_joint_limits = false;
+  const RoundTripStats stats = RoundTrips(ni::IkMethod::kLevenbergMarquardt, options);
+  REQUIRE(stats.successes >= 9900);
+  REQUIRE(stats.non_finite == 0);
+}
+
+TEST_CASE("Newton-Raphson round trips", "[ik]") {
+  const RoundTripStats stats = RoundTrips(ni::IkMethod::kNewtonRaphson, ni::IkOptions{});
+  REQUIRE(stats.successes >= 9900);
+  REQUIRE(stats.unequal_hip_yaw_pitch == 0);
+  REQUIRE(stats.non_finite == 0);
+}
+
+TEST_CASE("Gradient descent round trips", "[ik]") {
+  const RoundTripStats stats = RoundTrips(ni::IkMethod::kGradientDescent, ni::IkOptions{});
+  // The paper's finding (§3.3.3): far slower than LM and NR; it still never produces NaN.
+  REQUIRE(stats.successes > 0);
+  REQUIRE(stats.non_finite == 0);
+}
+
+TEST_CASE("Straight legs: LM converges, NR returns a status and no NaN", "[ik]") {
+  ni::FootToFootIk ik;
+  const ni::IkOptions options;
+  LegAngles bent = LegAngles::Zero();
+  for (const int offset : {0, 6}) {
+    bent(offset + naowalk::kHipPitch) = -0.4;
+    bent(offset + naowalk::kKneePitch) = 0.8;
+    bent(offset + naowalk::kAnklePitch) = -0.4;
+  }
+  for (const Foot support : {Foot::kLeft, Foot::kRight}) {
+    INFO(naowalk::Name(support) << " support");
+    // From the singular zero pose to a bent-knee target.
+    const nk::FootToFootPoses bent_target = nk::FootToFootFk(support, bent);
+    const ni::IkResult from_straight =
+        ik.Solve(support, bent_target.X_S_torso, bent_target.X_S_swing, LegAngles::Zero(),
+                 ni::IkMethod::kLevenbergMarquardt, options);
+    REQUIRE(from_straight.status == ni::IkStatus::kConverged);
+    REQUIRE(PoseErrors(support, from_straight.q, bent_target).first < 1e-8);
+    // To the singular straight-leg target from bent knees.
+    const nk::FootToFootPoses straight_target = nk::FootToFootFk(support, LegAngles::Zero());
+    const ni::IkResult to_straight =
+        ik.Solve(support, straight_target.X_S_torso, straight_target.X_S_swing, bent,
+                 ni::IkMethod::kLevenbergMarquardt, options);
+    REQUIRE(to_straight.status == ni::IkStatus::kConverged);
+    const auto [position_error, rotation_error] =
+        PoseErrors(support, to_straight.q, straight_target);
+    REQUIRE(position_error < 1e-8);
+    REQUIRE(rotation_error < 1e-8);
+
+    const ni::IkResult nr_from_straight =
+        ik.Solve(support, bent_target.X_S_torso, bent_target.X_S_swing, LegAngles::Zero(),
+                 ni::IkMethod::kNewtonRaphson, options);
+    REQUIRE(nr_from_straight.status == ni::IkStatus::kSingular);
+    REQUIRE(nr_from_straight.q.allFinite());
+    REQUIRE(std::isfinite(nr_from_straight.residual));
+    const ni::IkResult nr_to_straight =
+        ik.Solve(support, straight_target.X_S_torso, straight_target.X_S_swing, bent,
+                 ni::IkMethod::kNewtonRaphson, options);
+    REQUIRE(nr_to_straight.q.allFinite());
+    REQUIRE(std::isfinite(nr_to_straight.residual));
+  }
+}
+
+TEST_CASE("LM with joint limits clamps a start outside them and stays inside", "[ik]") {
+  ni::FootToFootIk ik;
+  const nk::FootToFootPoses target = nk::FootToFootFk(Foot::kLeft, LegAngles::Zero());
+  LegAngles q0 = LegAngles::Constant(3.0);  // far outside every limit
+  const ni::IkResult result = ik.Solve(Foot::kLeft, target.X_S_torso, target.X_S_swing, q0,
+                                       ni::IkMethod::kLevenbergMarquardt, ni::IkOptions{});
+  REQUIRE(WithinLimits(result.q));
+  ni::IkOptions no_limits;
+  no_limits.respect_joint_limits = false;
+  const ni::IkResult free_result = ik.Solve(Foot::kLeft, target.X_S_torso, target.X_S_swing, q0,
+                                            ni::IkMethod::kLevenbergMarquardt, no_limits);
+  REQUIRE_FALSE(WithinLimits(free_result.q));
+}
+
+TEST_CASE("FootToFootIk::Solve does not allocate", "[ik]") {
+  ni::FootToFootIk ik;
+  auto rng = SeededRng(121);
+  const LegAngles q_star = RandomAnglesWithinLimits(rng);
+  const nk::FootToFootPoses target = nk::FootToFootFk(Foot::kRight, q_star);
+  for (const ni::IkMethod method : {ni::IkMethod::kNewtonRaphson, ni::IkMethod::kLevenbergMarquardt,
+                                    ni::IkMethod::kGradientDescent}) {
+    const ni::IkOptions options;
+    const long before = naowalk::testing::AllocationCount();
+    const ni::IkResult result = ik.Solve(Foot::kRight, target.X_S_torso, target.X_S_swing,
+                                         q_star + LegAngles::Constant(0.05), method, options);
+    REQUIRE(naowalk::testing::AllocationCount() == before);
+    REQUIRE(result.q.allFinite());
+  }
+}
+
+TEST_CASE("FootToFootIk::Solve rejects non-finite inputs and non-rotations", "[ik]") {
+  ni::FootToFootIk ik;
+  const ni::IkOptions options;
+  const auto lm = ni::IkMethod::kLevenbergMarquardt;
+  Iso3 bad = Iso3::Identity();
+  bad.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  REQUIRE_THROWS_AS(ik.Solve(Foot::kLeft, bad, Iso3::Identity(), LegAngles::Zero(), lm, options),
+                    naowalk::InputError);
+  Iso3 scaled = Iso3::Identity();
+  scaled.linear() *= 1.1;
+  REQUIRE_THROWS_AS(
+      ik.Solve(Foot::kLeft, Iso3::Identity(), scaled, LegAngles::Zero(), lm, options),
+      naowalk::InputError);
+  Iso3 mirrored = Iso3::Identity();
+  mirrored.linear()(1, 1) = -1.0;
+  REQUIRE_THROWS_AS(
+      ik.Solve(Foot::kLeft, Iso3::Identity(), mirrored, LegAngles::Zero(), lm, options),
+      naowalk::InputError);
+  LegAngles q_bad = LegAngles::Zero();
+  q_bad(3) = std::numeric_limits<double>::infinity();
+  REQUIRE_THROWS_AS(ik.Solve(Foot::kLeft, Iso3::Identity(), Iso3::Identity(), q_bad, lm, options),
+                    naowalk::InputError);
+}
