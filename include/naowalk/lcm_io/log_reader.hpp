@@ -1,0 +1,68 @@
+#pragma once
+// Reads an LCM event log back (the lcm-logger / lcm::LogFile format, parsed strictly) and decodes
+// its events with the generated types.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "naowalk/lcm_io/event.hpp"
+
+namespace naowalk::lcm_io {
+
+// A file that cannot be read as an LCM log: missing, not an LCM log, truncated, corrupt, or an
+// event that does not decode as the expected type. what() is one line naming the file.
+class LogError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What to do with bytes after the last complete event (a writer killed in the middle of one).
+enum class TruncatedTail {
+  kError,   // throw LogError: the file is truncated
+  kIgnore,  // keep the complete events; LogContents::truncated_bytes says how much was dropped
+};
+
+// All events of a log, in file order.
+struct LogContents {
+  std::string path;
+  std::vector<Event> events;          // utime = the event's timestamp
+  std::int64_t truncated_bytes = 0;   // bytes after the last complete event (kIgnore only)
+
+  // The events of one channel, in file order (empty when the channel is absent).
+  std::vector<const Event*> OnChannel(std::string_view channel) const;
+
+  // The channels present, sorted.
+  std::vector<std::string> Channels() const;
+};
+
+// Reads every event of the LCM log at `path`; the event's timestamp becomes Event::utime.
+// Throws LogError when the file cannot be opened, does not start with an LCM event header
+// ("not an LCM log"), has bytes that are not an event ("corrupt"), or (with TruncatedTail::kError)
+// ends inside an event ("truncated"). An empty file is a log with no events.
+LogContents ReadLog(const std::string& path, TruncatedTail tail = TruncatedTail::kError);
+
+// Decodes one event as Msg (an lcm-gen C++ type). Throws LogError naming the log, the channel and
+// the type when the fingerprint or the size does not match.
+template <class Msg>
+Msg Decode(const LogContents& log, const Event& event) {
+  Msg msg;
+  const int size = static_cast<int>(event.data.size());
+  if (msg.decode(event.data.data(), 0, size) != size) {
+    throw LogError(log.path + ": an event on " + event.channel + " at utime " +
+                   std::to_string(event.utime) + " does not decode as " + Msg::getTypeName());
+  }
+  return msg;
+}
+
+// Decodes every event of `channel` as Msg, in file order (see Decode).
+template <class Msg>
+std::vector<Msg> DecodeChannel(const LogContents& log, std::string_view channel) {
+  std::vector<Msg> messages;
+  for (const Event* event : log.OnChannel(channel)) messages.push_back(Decode<Msg>(log, *event));
+  return messages;
+}
+
+}  // namespace naowalk::lcm_io

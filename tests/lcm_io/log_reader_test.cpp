@@ -1,0 +1,127 @@
+#include "naowalk/lcm_io/log_reader.hpp"
+
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "naowalk/lcm_io/log_file_publisher.hpp"
+#include "naowalk/lcm_io/memory_publisher.hpp"
+#include "sample_walk_log.hpp"
+#include "temp_dir.hpp"
+
+using naowalk::lcm_io::LogError;
+using naowalk::lcm_io::ReadLog;
+using naowalk::lcm_io::TruncatedTail;
+using naowalk::testing::FileBytes;
+using naowalk::testing::TempDir;
+using naowalk::testing::WriteBytes;
+
+namespace {
+
+constexpr int kCycles = 5;
+constexpr std::size_t kEventHeaderBytes = 28;  // sync, eventnum, timestamp, two lengths
+
+// Writes the sample walk to `path`; returns the byte offset where each event ends.
+std::vector<std::size_t> WriteSampleLog(const std::string& path) {
+  {
+    naowalk::lcm_io::LogFilePublisher log(path);
+    naowalk::testing::PublishSampleWalk(log, kCycles);
+  }
+  naowalk::lcm_io::MemoryPublisher memory;
+  naowalk::testing::PublishSampleWalk(memory, kCycles);
+  std::vector<std::size_t> ends;
+  std::size_t end = 0;
+  for (const auto& event : memory.events()) {
+    end += kEventHeaderBytes + event.channel.size() + event.data.size();
+    ends.push_back(end);
+  }
+  REQUIRE(FileBytes(path).size() == end);
+  return ends;
+}
+
+}  // namespace
+
+TEST_CASE("ReadLog lists the events per channel", "[lcm_io]") {
+  TempDir dir("reader_channels");
+  const std::string path = dir.File("walk.lcmlog");
+  WriteSampleLog(path);
+  const auto log = ReadLog(path);
+  CHECK(log.path == path);
+  CHECK(log.events.size() == 1 + 3 * kCycles);
+  CHECK(log.truncated_bytes == 0);
+  CHECK(log.Channels() == std::vector<std::string>{"NAOWALK_PARAMS", "NAOWALK_STABILITY",
+                                                   "NAOWALK_STATE", "NAOWALK_TIMING"});
+  CHECK(log.OnChannel("NAOWALK_PARAMS").size() == 1);
+  CHECK(log.OnChannel("NAOWALK_TIMING").size() == kCycles);
+  CHECK(log.OnChannel("NO_SUCH_CHANNEL").empty());
+}
+
+TEST_CASE("A truncated log is an error naming the file, or its complete events on request",
+          "[lcm_io]") {
+  TempDir dir("reader_truncated");
+  const std::string path = dir.File("walk.lcmlog");
+  const std::vector<std::size_t> ends = WriteSampleLog(path);
+  const auto whole = FileBytes(path);
+  const std::size_t last_start = ends[ends.size() - 2];
+  // Cut inside the sync word, inside the header, inside the channel name, inside the data.
+  const std::size_t cut_at = GENERATE_COPY(last_start + 2, last_start + 20, last_start + 30,
+                                           ends.back() - 1);
+  WriteBytes(path, {whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(cut_at)});
+
+  REQUIRE_THROWS_AS(ReadLog(path), LogError);
+  REQUIRE_THROWS_WITH(ReadLog(path), Catch::Contains(path) && Catch::Contains("truncated") &&
+                                         Catch::Contains(std::to_string(ends.size() - 1) +
+                                                         " complete events"));
+  const auto log = ReadLog(path, TruncatedTail::kIgnore);
+  CHECK(log.events.size() == ends.size() - 1);
+  CHECK(log.truncated_bytes == static_cast<std::int64_t>(cut_at - last_start));
+  CHECK(log.events.back().channel == "NAOWALK_STABILITY");
+}
+
+TEST_CASE("A file that is not an LCM log is a clear error", "[lcm_io]") {
+  TempDir dir("reader_not_lcm");
+  const std::string path = dir.File("notes.txt");
+  const std::string text = GENERATE(std::string("time,margin\n0.00,0.031\n0.02,0.030\n"),
+                                    std::string("ab"), std::string("\x89PNG\r\n\x1a\n...."));
+  WriteBytes(path, {text.begin(), text.end()});
+  REQUIRE_THROWS_AS(ReadLog(path), LogError);
+  REQUIRE_THROWS_WITH(ReadLog(path), Catch::Contains(path) && Catch::Contains("not an LCM log"));
+  REQUIRE_THROWS_WITH(ReadLog(path, TruncatedTail::kIgnore), Catch::Contains("not an LCM log"));
+}
+
+TEST_CASE("Bytes between or after events make the log corrupt", "[lcm_io]") {
+  TempDir dir("reader_corrupt");
+  const std::string path = dir.File("walk.lcmlog");
+  const std::vector<std::size_t> ends = WriteSampleLog(path);
+  auto bytes = FileBytes(path);
+  const bool in_the_middle = GENERATE(true, false);
+  const std::vector<unsigned char> junk = {'j', 'u', 'n', 'k', '!', '!'};
+  bytes.insert(in_the_middle ? bytes.begin() + static_cast<std::ptrdiff_t>(ends[2]) : bytes.end(),
+               junk.begin(), junk.end());
+  WriteBytes(path, bytes);
+  REQUIRE_THROWS_AS(ReadLog(path, TruncatedTail::kIgnore), LogError);
+  REQUIRE_THROWS_WITH(ReadLog(path), Catch::Contains(path) && Catch::Contains("corrupt"));
+}
+
+TEST_CASE("A missing log names the file; an empty one has no events", "[lcm_io]") {
+  TempDir dir("reader_missing");
+  REQUIRE_THROWS_AS(ReadLog(dir.File("missing.lcmlog")), LogError);
+  REQUIRE_THROWS_WITH(ReadLog(dir.File("missing.lcmlog")),
+                      Catch::Contains("missing.lcmlog") && Catch::Contains("cannot open"));
+  WriteBytes(dir.File("empty.lcmlog"), {});
+  CHECK(ReadLog(dir.File("empty.lcmlog")).events.empty());
+}
+
+TEST_CASE("Decoding an event as the wrong type names channel and type", "[lcm_io]") {
+  TempDir dir("reader_wrong_type");
+  const std::string path = dir.File("walk.lcmlog");
+  WriteSampleLog(path);
+  const auto log = ReadLog(path);
+  REQUIRE_THROWS_AS(naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(log, "NAOWALK_STATE"),
+                    LogError);
+  REQUIRE_THROWS_WITH(
+      naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(log, "NAOWALK_STATE"),
+      Catch::Contains("NAOWALK_STATE") && Catch::Contains("stability_t") &&
+          Catch::Contains(path));
+  CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, "NAOWALK_STATE").size() ==
+        kCycles);
+}
