@@ -6,7 +6,7 @@
 pkg_check_modules(lcm REQUIRED IMPORTED_TARGET lcm)
 pkg_get_variable(NAOWALK_LCM_JAR lcm-java classpath)
 find_program(LCM_GEN lcm-gen REQUIRED)
-find_package(Java 11 REQUIRED COMPONENTS Development)
+find_package(Java 11 REQUIRED COMPONENTS Runtime Development)
 if(NOT EXISTS "${NAOWALK_LCM_JAR}")
   message(FATAL_ERROR "lcm.jar not found (got '${NAOWALK_LCM_JAR}'): install liblcm-java")
 endif()

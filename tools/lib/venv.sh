@@ -1,0 +1,33 @@
+# The tools' Python virtual environment: build/venv with tools/python-requirements.txt from PyPI
+# (the Debian python3 has no lcm module). Idempotent: reinstalls only when the requirements change.
+#   sourced:  naowalk_venv [BUILD_DIR]   then "$NAOWALK_PYTHON" is the venv's python
+#   run:      bash tools/lib/venv.sh [BUILD_DIR]
+set -euo pipefail
+
+naowalk_venv() {
+  local root build venv requirements stamp
+  root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+  build="${1:-${NAOWALK_BUILD:-$root/build}}"
+  venv="$build/venv"
+  requirements="$root/tools/python-requirements.txt"
+  stamp="$venv/.naowalk-requirements"
+  NAOWALK_PYTHON="$venv/bin/python"
+  if [[ -x "$NAOWALK_PYTHON" && -f "$stamp" ]] && cmp -s "$requirements" "$stamp"; then
+    return 0
+  fi
+  echo "naowalk: preparing the Python environment $venv" >&2
+  mkdir -p "$build"
+  python3 -m venv "$venv"
+  local log="$venv/pip.log"
+  if ! "$NAOWALK_PYTHON" -m pip install --disable-pip-version-check --no-input -q \
+      -r "$requirements" >"$log" 2>&1; then
+    tail -n 20 "$log" >&2
+    echo "naowalk: pip install -r $requirements failed (full log: $log)" >&2
+    return 1
+  fi
+  cp "$requirements" "$stamp"
+}
+
+if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
+  naowalk_venv "$@"
+fi
