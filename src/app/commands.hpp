@@ -10,6 +10,9 @@ namespace naowalk::app {
 // The process's exit codes.
 enum ExitCode : int { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2 };
 
+// `naowalk plan`: writes the LIPM trajectory as CSV (plan_command.cpp).
+void RegisterPlanCommand(CLI::App& root, int& exit_code);
+
 
 // Parses the command line, runs the chosen subcommand and returns the process exit code.
 // Errors are caught here only, and printed as one line on stderr.

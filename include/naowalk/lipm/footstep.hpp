@@ -1,0 +1,16 @@
+#pragma once
+// One placement of a sole on the ground.
+
+#include "naowalk/common/types.hpp"
+
+namespace naowalk::lipm {
+
+// A sole put down on the ground: which foot, where (sole position, world frame W of WalkPlan,
+// z = 0) [m], and the walk time at which it lands [s] (0 for the two soles of the start pose).
+struct Footstep {
+  Foot foot = Foot::kLeft;
+  Vec3 p_W = Vec3::Zero();
+  double t_land = 0.0;
+};
+
+}  // namespace naowalk::lipm
