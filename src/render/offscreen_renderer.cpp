@@ -248,6 +248,7 @@ struct OffscreenRenderer::Impl {
     }
   }
 
+  // The display list of the mesh file at path, read and compiled on first use.
   GLuint MeshList(const std::string& path) {
     const auto found = mesh_lists.find(path);
     if (found != mesh_lists.end()) return found->second;
@@ -318,6 +319,10 @@ struct OffscreenRenderer::Impl {
     Validate(camera);
     Validate(scene);
     MakeCurrent();
+    // Read new mesh files first, so a bad one throws before any drawing state is changed.
+    for (const Shape& shape : scene.shapes) {
+      if (const auto* mesh = std::get_if<MeshFile>(&shape.geometry)) MeshList(mesh->path);
+    }
     const Mat4 view = ViewMatrix(camera);
     const Mat4 projection = ProjectionMatrix(options);
 

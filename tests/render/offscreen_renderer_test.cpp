@@ -351,6 +351,10 @@ TEST_CASE("A mesh file renders where it is placed, in its colour", "[render]") {
   CHECK(renderer.Render(scene, camera).rgb == image.rgb);
   OffscreenRenderer fresh(options);
   REQUIRE_THROWS_WITH(fresh.Render(scene, camera), Catch::Contains("tetra.stl"));
+  // A failed frame leaves the renderer as it was.
+  const Scene boxes = OneBox(green);
+  for (int i = 0; i < 40; ++i) REQUIRE_THROWS(fresh.Render(scene, camera));
+  CHECK(fresh.Render(boxes, camera).rgb == renderer.Render(boxes, camera).rgb);
 }
 
 TEST_CASE("Bad options and cameras are input errors", "[render]") {
