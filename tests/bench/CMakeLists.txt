@@ -14,3 +14,11 @@ if(TARGET naowalk_stability)
   target_compile_options(bench_stability PRIVATE ${NAOWALK_WARNINGS})
   target_link_libraries(bench_stability PRIVATE naowalk_stability)
 endif()
+
+# Rendering (issue 7): frames per second of a humanoid scene and ffmpeg encode time.
+if(TARGET naowalk_render)
+  add_executable(bench_render render_bench.cpp)
+  target_compile_options(bench_render PRIVATE ${NAOWALK_WARNINGS})
+  target_include_directories(bench_render PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
+  target_link_libraries(bench_render PRIVATE naowalk_render)
+endif()
