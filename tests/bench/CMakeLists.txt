@@ -1,10 +1,34 @@
-# Benchmarks: plain executables, not registered with ctest.
+# Benchmarks: plain executables bench_<module>, not registered with ctest (timings are
+# machine-dependent). Each block is self-contained.
 
-# ik_bench: kinematics / ik timings and the Orocos KDL peer; built only where KDL is installed.
+# LIPM trajectory (issue 2): ns per WalkPlan::Sample.
+if(TARGET naowalk_lipm)
+  add_executable(bench_lipm lipm_bench.cpp)
+  target_compile_options(bench_lipm PRIVATE ${NAOWALK_WARNINGS})
+  target_link_libraries(bench_lipm PRIVATE naowalk_lipm)
+endif()
+
+# Stability measurement (issue 5): Measure for 8 sensors, ns per call.
+if(TARGET naowalk_stability)
+  add_executable(bench_stability stability_bench.cpp)
+  target_compile_options(bench_stability PRIVATE ${NAOWALK_WARNINGS})
+  target_link_libraries(bench_stability PRIVATE naowalk_stability)
+endif()
+
+# Rendering (issue 7): frames per second of a humanoid scene and ffmpeg encode time.
+if(TARGET naowalk_render)
+  add_executable(bench_render render_bench.cpp)
+  target_compile_options(bench_render PRIVATE ${NAOWALK_WARNINGS})
+  target_include_directories(bench_render PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
+  target_link_libraries(bench_render PRIVATE naowalk_render)
+endif()
+
+# Kinematics and IK (issue 3): FK, Jacobian, warm LM along a walk-like trajectory, and the
+# Orocos KDL peer (ChainIkSolverPos_LMA, ChainIkSolverPos_NR_JL); built only where KDL is found.
 find_package(orocos_kdl QUIET)
-if(orocos_kdl_FOUND)
-  add_executable(ik_bench ik_bench.cpp)
-  target_compile_options(ik_bench PRIVATE ${NAOWALK_WARNINGS})
-  target_include_directories(ik_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(ik_bench PRIVATE naowalk_ik ${orocos_kdl_LIBRARIES})
+if(TARGET naowalk_ik AND orocos_kdl_FOUND)
+  add_executable(bench_ik ik_bench.cpp)
+  target_compile_options(bench_ik PRIVATE ${NAOWALK_WARNINGS})
+  target_include_directories(bench_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(bench_ik PRIVATE naowalk_ik ${orocos_kdl_LIBRARIES})
 endif()
