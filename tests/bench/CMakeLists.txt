@@ -26,9 +26,9 @@ endif()
 # Kinematics and IK (issue 3): FK, Jacobian, warm LM along a walk-like trajectory, and the
 # Orocos KDL peer (ChainIkSolverPos_LMA, ChainIkSolverPos_NR_JL); built only where KDL is found.
 find_package(orocos_kdl QUIET)
-if(TARGET naowalk_ik AND orocos_kdl_FOUND)
+if(TARGET naowalk_ik AND TARGET naowalk_lipm AND orocos_kdl_FOUND)
   add_executable(bench_ik ik_bench.cpp)
   target_compile_options(bench_ik PRIVATE ${NAOWALK_WARNINGS})
   target_include_directories(bench_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(bench_ik PRIVATE naowalk_ik ${orocos_kdl_LIBRARIES})
+  target_link_libraries(bench_ik PRIVATE naowalk_ik naowalk_lipm ${orocos_kdl_LIBRARIES})
 endif()

@@ -1,5 +1,5 @@
 // Benchmark of the kinematics and ik modules (not a ctest test): forward kinematics, Jacobian and
-// warm-started Levenberg-Marquardt along a walk-like 50 Hz trajectory, and the single-leg
+// warm-started Levenberg-Marquardt along the default LIPM walk at 50 Hz, and the single-leg
 // torso -> sole problem against Orocos KDL's ChainIkSolverPos_LMA and ChainIkSolverPos_NR_JL on
 // the same DH chain, targets, seeds and tolerance (1e-10 on each solver's own error measure).
 // Prints medians; numbers depend on the machine. KDL's rotation difference (KDL::diff) reads
@@ -28,6 +28,8 @@
 #include "naowalk/kinematics/forward_kinematics.hpp"
 #include "naowalk/kinematics/jacobian.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
+#include "naowalk/lipm/walk_params.hpp"
+#include "naowalk/lipm/walk_plan.hpp"
 
 namespace nk = naowalk::kinematics;
 namespace ni = naowalk::ik;
@@ -75,9 +77,8 @@ bool Reached(const Iso3& X, const Iso3& target, double rotation_tolerance) {
          RotationAngle(X.linear(), target.linear()) < rotation_tolerance;
 }
 
-// One 50 Hz sample of a walk-like motion: upright torso, level feet, support frame S.
+// One 50 Hz sample of a walk-like motion: upright torso, level feet.
 struct WalkSample {
-  Foot support;
   Iso3 X_W_torso;  // world poses, for the single-leg targets
   Iso3 X_W_left;
   Iso3 X_W_right;
@@ -86,7 +87,8 @@ struct WalkSample {
 Iso3 At(double x, double y, double z) { return Iso3(Eigen::Translation3d(x, y, z)); }
 
 // 8 steps of 1 s (50 samples each), step length 0.04 m, torso 0.30 m above the soles swaying
-// 0.03 m over the support foot, swing foot lifted 0.02 m; starts with the right foot supporting.
+// 0.03 m towards the support foot, swing foot lifted 0.02 m; starts with the right foot
+// supporting. Unlike the default LIPM walk, every pose is reachable inside the joint limits.
 std::vector<WalkSample> WalkLikeTrajectory() {
   constexpr double kPi = std::numbers::pi;
   constexpr double kStep = 0.04;
@@ -108,7 +110,6 @@ std::vector<WalkSample> WalkLikeTrajectory() {
       x_swing = x_swing_start + blend * (x_swing_end - x_swing_start);
       const double z_swing = 0.02 * std::sin(kPi * s);
       WalkSample sample;
-      sample.support = support;
       sample.X_W_torso = At(x_torso_start + s * (x_torso_end - x_torso_start),
                             0.6 * y_support * std::sin(kPi * s), 0.30);
       sample.X_W_left = At(x_left, 0.05, support == Foot::kLeft ? 0.0 : z_swing);
@@ -251,44 +252,57 @@ int main() {
     std::printf("FK single leg (LegSolePose):                           %.0f ns\n", leg_fk);
   }
 
-  // --- Warm-started foot-to-foot solves along the walk-like trajectory.
-  const std::vector<WalkSample> walk = WalkLikeTrajectory();
-  LegAngles q_start = LegAngles::Zero();
+  // --- Warm-started foot-to-foot solves along the default LIPM walk (50 Hz, eq. 81 targets,
+  // upright torso and level feet), with the paper's LM (no joint limits), LM with limits and NR.
+  LegAngles q_start = LegAngles::Zero();  // bent knees
   for (const int offset : {0, 6}) {
     q_start(offset + naowalk::kHipPitch) = -0.4;
     q_start(offset + naowalk::kKneePitch) = 0.8;
     q_start(offset + naowalk::kAnklePitch) = -0.4;
   }
-  for (const ni::IkMethod method : {ni::IkMethod::kLevenbergMarquardt, ni::IkMethod::kNewtonRaphson}) {
-    ni::FootToFootIk ik;
-    const ni::IkOptions options;
-    LegAngles q = q_start;
-    std::vector<double> micros;
-    std::vector<double> iterations;
-    int converged = 0;
-    for (int pass = 0; pass < 20; ++pass) {
-      for (std::size_t n = 0; n < walk.size(); ++n) {
-        const WalkSample& w = walk[n];
-        const Iso3 X_W_S = w.support == Foot::kLeft ? w.X_W_left : w.X_W_right;
-        const Iso3 X_W_swing = w.support == Foot::kLeft ? w.X_W_right : w.X_W_left;
-        const Iso3 X_S_torso = X_W_S.inverse() * w.X_W_torso;
-        const Iso3 X_S_swing = X_W_S.inverse() * X_W_swing;
-        const auto start = Clock::now();
-        const ni::IkResult result = ik.Solve(w.support, X_S_torso, X_S_swing, q, method, options);
-        const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-        if (n > 0) {  // the first sample of a pass is a cold start from the previous pass's end
-          micros.push_back(us);
-          iterations.push_back(result.iterations);
-          converged += result.status == ni::IkStatus::kConverged ? 1 : 0;
+  {
+    const naowalk::lipm::WalkPlan plan{naowalk::lipm::WalkParams{}};
+    const int samples = static_cast<int>(std::floor(plan.Duration() / 0.02)) + 1;
+    struct Variant {
+      const char* name;
+      ni::IkMethod method;
+      bool limits;
+    };
+    for (const Variant& variant : {Variant{"LM, joint limits off", ni::IkMethod::kLevenbergMarquardt, false},
+                                   Variant{"LM, joint limits on ", ni::IkMethod::kLevenbergMarquardt, true},
+                                   Variant{"NR                  ", ni::IkMethod::kNewtonRaphson, false}}) {
+      ni::FootToFootIk ik;
+      ni::IkOptions options;
+      options.respect_joint_limits = variant.limits;
+      std::vector<double> micros;
+      std::vector<double> iterations;
+      int converged = 0;
+      for (int pass = 0; pass < 10; ++pass) {
+        LegAngles q = q_start;
+        for (int n = 0; n < samples; ++n) {
+          const naowalk::lipm::WalkSample w = plan.Sample(0.02 * n);
+          const Iso3 X_S_torso(Eigen::Translation3d(w.p_S_torso));
+          const Iso3 X_S_swing(Eigen::Translation3d(w.p_S_swing));
+          const auto start = Clock::now();
+          const ni::IkResult result =
+              ik.Solve(w.support, X_S_torso, X_S_swing, q, variant.method, options);
+          const double us =
+              std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+          if (n > 0) {  // sample 0 is the cold start from bent knees
+            micros.push_back(us);
+            iterations.push_back(result.iterations);
+            converged += result.status == ni::IkStatus::kConverged ? 1 : 0;
+          }
+          q = result.q;
         }
-        q = result.q;
       }
+      std::printf(
+          "Warm foot-to-foot %s along the default LIPM walk (%zu solves): median %.2f us, p90 "
+          "%.2f us, max %.2f us, median iterations %.0f, converged %.1f %%\n",
+          variant.name, micros.size(), Median(micros), Percentile(micros, 0.9),
+          Percentile(micros, 1.0), Median(iterations),
+          100.0 * converged / static_cast<double>(micros.size()));
     }
-    std::printf(
-        "Warm foot-to-foot %s along a walk-like 50 Hz trajectory (%zu solves): median %.2f us, "
-        "p90 %.2f us, max %.2f us, median iterations %.0f, converged %d\n",
-        ni::ToString(method), micros.size(), Median(micros), Percentile(micros, 0.9),
-        Percentile(micros, 1.0), Median(iterations), converged);
   }
 
   // --- Single leg, torso -> sole: ours vs KDL on the same chain, targets, seeds and tolerance.
@@ -349,8 +363,10 @@ int main() {
       {"KDL ChainIkSolverPos_LMA", lma},
       {"KDL ChainIkSolverPos_NR_JL", nr_jl}};
 
-  // (a) Warm starts along the walk-like trajectory: both legs' torso -> sole targets.
+  // (a) Warm starts along a walk-like trajectory that stays inside the joint limits: both legs'
+  // torso -> sole targets.
   {
+    const std::vector<WalkSample> walk = WalkLikeTrajectory();
     std::vector<Foot> feet;
     std::vector<Iso3> targets;
     for (int pass = 0; pass < 10; ++pass) {

@@ -3,12 +3,15 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <random>
 
 #include "allocation_counter.hpp"
 #include "kinematics/kinematics_test_support.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
+#include "naowalk/lipm/walk_plan.hpp"
+#include "naowalk/lipm/walk_params.hpp"
 
 namespace nk = naowalk::kinematics;
 namespace ni = naowalk::ik;
@@ -170,6 +173,68 @@ TEST_CASE("Straight legs: LM converges, NR returns a status and no NaN", "[ik]")
     REQUIRE(nr_to_straight.q.allFinite());
     REQUIRE(std::isfinite(nr_to_straight.residual));
   }
+}
+
+TEST_CASE("Along the default LIPM walk at 50 Hz, warm-started, LM converges on every sample",
+          "[ik]") {
+  // Two warm-started sequences over the whole walk: the paper's LM (joint limits off) and LM with
+  // the NAO limits. Every later sample starts from the sequence's previous solution and the chain
+  // switches with the plan's support foot. Targets: eq. 81 positions, upright torso and level
+  // feet (eq. 80).
+  const naowalk::lipm::WalkPlan plan{naowalk::lipm::WalkParams{}};
+  ni::FootToFootIk ik;
+  ni::IkOptions free_options;
+  free_options.respect_joint_limits = false;
+  const ni::IkOptions limited_options;
+  LegAngles q_free = LegAngles::Zero();  // start: bent knees
+  for (const int offset : {0, 6}) {
+    q_free(offset + naowalk::kHipPitch) = -0.4;
+    q_free(offset + naowalk::kKneePitch) = 0.8;
+    q_free(offset + naowalk::kAnklePitch) = -0.4;
+  }
+  LegAngles q_limited = q_free;
+  const nk::JointLimits& limits = nk::LegJointLimits();
+  const int samples = static_cast<int>(std::floor(plan.Duration() / 0.02)) + 1;
+  int support_changes = 0;
+  int inside_limits = 0;
+  double worst_excess = 0.0;
+  Foot previous_support = plan.Sample(0.0).support;
+  for (int n = 0; n < samples; ++n) {
+    const naowalk::lipm::WalkSample w = plan.Sample(0.02 * n);
+    INFO("t = " << w.t << " s, step " << w.step);
+    nk::FootToFootPoses target;
+    target.X_S_torso = Iso3(Eigen::Translation3d(w.p_S_torso));
+    target.X_S_swing = Iso3(Eigen::Translation3d(w.p_S_swing));
+    const auto lm = ni::IkMethod::kLevenbergMarquardt;
+    const ni::IkResult free_result =
+        ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q_free, lm, free_options);
+    REQUIRE(free_result.status == ni::IkStatus::kConverged);
+    const auto [position_error, rotation_error] = PoseErrors(w.support, free_result.q, target);
+    REQUIRE(position_error < 1e-8);
+    REQUIRE(rotation_error < 1e-8);
+    // With limits: converged exactly where the free solution lies inside the limits, otherwise
+    // the closest angles inside them, reported as a local minimum.
+    const ni::IkResult limited_result =
+        ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q_limited, lm, limited_options);
+    REQUIRE(WithinLimits(limited_result.q));
+    const bool free_inside = WithinLimits(free_result.q);
+    REQUIRE((limited_result.status == ni::IkStatus::kConverged) == free_inside);
+    if (!free_inside) {
+      REQUIRE(limited_result.status == ni::IkStatus::kLocalMinimum);
+    }
+    inside_limits += free_inside ? 1 : 0;
+    worst_excess = std::max(worst_excess, std::max((free_result.q - limits.upper).maxCoeff(),
+                                                   (limits.lower - free_result.q).maxCoeff()));
+    support_changes += w.support != previous_support ? 1 : 0;
+    previous_support = w.support;
+    q_free = free_result.q;
+    q_limited = limited_result.q;
+  }
+  REQUIRE(support_changes == plan.StepCount() - 1);
+  std::printf(
+      "ik along the default LIPM walk: %d samples, LM converged on all; %d reachable inside the "
+      "joint limits (the others exceed one by up to %.2f deg)\n",
+      samples, inside_limits, worst_excess * 180.0 / std::numbers::pi);
 }
 
 TEST_CASE("LM with joint limits clamps a start outside them and stays inside", "[ik]") {
