@@ -151,7 +151,8 @@ KDL::Chain KdlLegChain(Foot foot) {
                 Eigen::AngleAxisd(joint.theta_offset, Vec3::UnitZ()));
   };
   KDL::Chain chain;
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), ToKdl(dh.base * link(dh.joints[0]))));
+  chain.addSegment(
+      KDL::Segment(KDL::Joint(KDL::Joint::Fixed), ToKdl(dh.base * link(dh.joints[0]))));
   for (std::size_t i = 0; i < dh.joints.size(); ++i) {
     Iso3 tip = At(0.0, 0.0, dh.joints[i].d);
     tip = i + 1 < dh.joints.size() ? tip * link(dh.joints[i + 1]) : tip * dh.end;
@@ -268,9 +269,11 @@ int main() {
       ni::IkMethod method;
       bool limits;
     };
-    for (const Variant& variant : {Variant{"LM, joint limits off", ni::IkMethod::kLevenbergMarquardt, false},
-                                   Variant{"LM, joint limits on ", ni::IkMethod::kLevenbergMarquardt, true},
-                                   Variant{"NR                  ", ni::IkMethod::kNewtonRaphson, false}}) {
+    const Variant variants[] = {
+        {"LM, joint limits off", ni::IkMethod::kLevenbergMarquardt, false},
+        {"LM, joint limits on ", ni::IkMethod::kLevenbergMarquardt, true},
+        {"NR                  ", ni::IkMethod::kNewtonRaphson, false}};
+    for (const Variant& variant : variants) {
       ni::FootToFootIk ik;
       ni::IkOptions options;
       options.respect_joint_limits = variant.limits;
@@ -318,8 +321,9 @@ int main() {
     KDL::ChainFkSolverPos_recursive fk(kdl_chains[static_cast<int>(foot)]);
     KDL::Frame F;
     fk.JntToCart(ToKdl(q), F);
-    kdl_fk_difference = std::max(
-        kdl_fk_difference, (FromKdl(F).matrix() - nk::LegSolePose(foot, q).matrix()).cwiseAbs().maxCoeff());
+    kdl_fk_difference =
+        std::max(kdl_fk_difference,
+                 (FromKdl(F).matrix() - nk::LegSolePose(foot, q).matrix()).cwiseAbs().maxCoeff());
   }
   std::printf("KDL chain vs ours, FK max difference over 1000 random q: %.2e\n", kdl_fk_difference);
 

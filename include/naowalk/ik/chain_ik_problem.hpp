@@ -15,6 +15,7 @@
 
 namespace naowalk::ik {
 
+// The IkProblem of kEffectors end effectors of a Chain with kVariables variables.
 template <int kEffectors, int kVariables>
 class ChainIkProblem {
  public:

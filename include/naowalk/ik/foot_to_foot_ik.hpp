@@ -25,6 +25,7 @@ struct IkResult {
   LegAngles q = LegAngles::Zero();  // rad
 };
 
+// Owns the workspaces of both support feet' problems. Solve reuses them: one object per thread.
 class FootToFootIk {
  public:
   // Builds both foot-to-foot problems and their joint boxes; nothing is allocated later.

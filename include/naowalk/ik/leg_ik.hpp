@@ -21,6 +21,7 @@ struct LegIkResult {
   kinematics::LegVector q = kinematics::LegVector::Zero();
 };
 
+// Owns the workspaces of both legs' problems. Solve reuses them: one object per thread.
 class LegIk {
  public:
   // Builds both legs' problems and joint boxes.

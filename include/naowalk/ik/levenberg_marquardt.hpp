@@ -3,10 +3,11 @@
 // only if it lowers |p - p_d|; mu /= theta after an accepted step, mu *= theta after a rejected
 // one. The paper leaves mu's start open; here it is proportional to the initial error. Besides
 // the gradient test, a step rejected at mu = mu_max also ends the solve as a local minimum (the
-// error cannot be lowered at machine precision). The Jacobian is recomputed only after an accepted step (a rejected step leaves q, hence J,
-// unchanged). Optional joint limits (beyond the paper): the start is clamped into the box, joints
-// at a bound whose descent direction points outward are held fixed for the step (their rows and
-// columns leave the system), and every trial point is clamped, so iterates never leave the box.
+// error cannot be lowered at machine precision). The Jacobian is recomputed only after an
+// accepted step (a rejected step leaves q, hence J, unchanged).
+// Optional joint limits (beyond the paper): the start is clamped into the box, joints at a bound
+// whose descent direction points outward are held fixed for the step (their rows and columns
+// leave the system), and every trial point is clamped, so iterates never leave the box.
 // Allocation-free.
 
 #include <algorithm>

@@ -21,6 +21,7 @@ inline constexpr int kMaxChainJoints = 24;     // joints of every type
 inline constexpr int kMaxChainVariables = 12;  // independent joint variables
 inline constexpr int kMaxEndEffectors = 2;
 
+// The three joint types described above.
 enum class JointType { kRevolute, kStatic, kAlias };
 
 // One joint of a chain. Which fields are used depends on type.
@@ -33,6 +34,7 @@ struct ChainJoint {
   int variable = -1;                      // revolute, alias: index into the variable vector q
 };
 
+// The chain model: joints in order from the base, its variable count and end effectors.
 class Chain {
  public:
   // Appends a revolute DH joint with a new variable; returns that variable's index.

@@ -13,6 +13,7 @@
 
 namespace naowalk::kinematics {
 
+// Base transform, DH joints, end transform (eq. 64).
 struct DhChain {
   Iso3 base = Iso3::Identity();     // T^b_0: pose of DH frame 0 in the chain's base frame b
   std::vector<DhParameters> joints;  // joint i: T^{i-1}_i(q_i), eq. 52
