@@ -1,0 +1,103 @@
+#pragma once
+// A UrdfModel as a Bullet btMultiBody (double precision) with a floating base, standing on flat
+// ground. Bullet stays behind this interface: no Bullet header is included here.
+//
+// Construction: links joined by fixed joints become one rigid body (masses and inertias lumped);
+// each body's frame is its CoM with principal axes (Bullet takes a diagonal inertia). Collision
+// shapes: box, cylinder, sphere, and meshes as assimp-loaded convex hulls; the robot collides with
+// the ground only. Revolute limits are joint-limit constraint rows; a mimic joint is held to its
+// master by an exact coupling row (a hard coupling: one motor drives both); independent joints
+// have a torque-limited motor each.
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "naowalk/sim/urdf_model.hpp"
+
+namespace naowalk::sim {
+
+// The physical world around the robot.
+struct WorldOptions {
+  double dt = 1e-3;                   // physics step, s
+  int solver_iterations = 20;         // constraint solver iterations per step
+  int joint_row_passes = 2;           // passes over the joint rows (servos, limits, mimic
+                                      // couplings) in each iteration, before the contacts
+  double solver_residual = 1e-7;      // the solver stops early below this squared residual
+  double friction = 0.9;              // Coulomb friction between robot and ground
+  double gravity = 9.81;              // m/s^2, along -z
+};
+
+// One contact point between a robot link and the ground after a step.
+struct ContactPoint {
+  int link = -1;                  // URDF link index (the first link of the rigid body touching)
+  Vec3 p_W = Vec3::Zero();        // point on the ground surface, m
+  Vec3 n_W = Vec3::UnitZ();       // contact normal, from the ground into the robot
+  double normal_force = 0.0;      // N, >= 0
+  Vec3 f_W = Vec3::Zero();        // total force of the ground on the robot (normal + friction), N
+};
+
+// Mass, centre of mass and momenta of the whole robot.
+struct MomentumState {
+  double mass = 0.0;                 // kg
+  Vec3 p_W_com = Vec3::Zero();       // m
+  Vec3 v_W_com = Vec3::Zero();       // m/s
+  Vec3 P_W = Vec3::Zero();           // linear momentum, kg m/s
+  Vec3 L_W = Vec3::Zero();           // angular momentum about the world origin, kg m^2/s
+};
+
+// The Bullet simulation of one robot on flat ground (z = 0 is the ground surface).
+class BulletWorld {
+ public:
+  // Builds the world; throws InputError for bad options, an unreadable mesh or a model whose
+  // root has no mass. Keeps its own copy of the model.
+  BulletWorld(const UrdfModel& model, const WorldOptions& options);
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  const UrdfModel& Model() const;
+  const WorldOptions& Options() const;
+
+  // Teleports the robot: root link pose X_W_root, joint angles (one per model joint, rad; mimic
+  // entries are recomputed from their masters), all velocities zero.
+  void SetState(const Iso3& X_W_root, std::span<const double> q_joints);
+
+  // The motor of independent joint `joint` (model joint index) for the next steps: a PD
+  // tau = stiffness (position_target - q) + damping (velocity_target - qdot), evaluated at the end
+  // of the step (implicit), |tau| <= max_torque. Units rad, rad/s, N m/rad (> 0), N m s/rad
+  // (>= 0), N m (>= 0; 0 leaves the joint free). Throws InputError for a fixed or mimic joint.
+  void SetJointMotor(int joint, double position_target, double velocity_target, double stiffness,
+                     double damping, double max_torque);
+
+  // One physics step of Options().dt.
+  void Step();
+
+  // Angle (rad) and rate (rad/s) of a movable joint.
+  double JointPosition(int joint) const;
+  double JointVelocity(int joint) const;
+  // Torque the joint's motor applied in the last step, N m (0 for joints without a motor).
+  double JointMotorTorque(int joint) const;
+
+  // World pose of every URDF link (fixed-joint frames included). Fills X_W_links.
+  void LinkPoses(std::vector<Iso3>& X_W_links) const;
+  // World pose of one URDF link.
+  Iso3 LinkPose(int link) const;
+  // Spatial velocity of a URDF link's frame origin in W: angular (rad/s) and linear (m/s).
+  void LinkVelocity(int link, Vec3& omega_W, Vec3& v_W) const;
+
+  // Mass, CoM and momenta of the robot now.
+  MomentumState Momentum() const;
+
+  // The contact points of the last step (points without force are left out).
+  const std::vector<ContactPoint>& Contacts() const;
+
+  // Number of Bullet links (rigid bodies other than the base) in the multibody.
+  int BodyCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace naowalk::sim

@@ -1,0 +1,48 @@
+#pragma once
+// The NAO's 8 foot force-sensitive resistors simulated from the contact forces on each sole.
+// Per foot, the 4 readings sum to the foot's normal contact force and their force-weighted centre
+// is the contact centre of pressure whenever that lies inside the sensors' quadrilateral
+// (bilinear weights); a CoP outside it is moved to the nearest point of the quadrilateral in the
+// bilinear parameters. A seeded bias-and-noise model (off by default) reproduces the paper's
+// observation (§4.3) that sensors in the air read a small non-zero force.
+
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "naowalk/common/nao_layout.hpp"
+
+namespace naowalk::sim {
+
+// Sensor error model, N. Each sensor gets a constant bias drawn once, uniform in
+// [0, bias_max]; every reading adds Gaussian noise of standard deviation sigma; readings are
+// clamped at 0. Both 0 (the default) give exact readings.
+struct FsrNoise {
+  double bias_max = 0.0;  // N
+  double sigma = 0.0;     // N
+};
+
+// Weights (FL, FR, RL, RR; sum 1, each >= 0) of a foot's 4 sensors whose weighted centre is
+// p_S_cop (sole frame, m) when it lies inside the sensor quadrilateral.
+std::array<double, kFsrPerFoot> FsrWeights(Foot foot, const Vec2& p_S_cop);
+
+// The 8 readings, N, from each foot's normal force (N, >= 0) and CoP in its sole frame (m).
+class FsrModel {
+ public:
+  // Throws InputError for negative noise figures. Draws the biases from seed.
+  FsrModel(const FsrNoise& noise, std::uint64_t seed);
+
+  // Readings for this physics step (advances the noise generator when noise is on).
+  FsrForces Read(const std::array<double, 2>& normal_force,
+                 const std::array<Vec2, 2>& p_S_cop);
+
+  // The constant per-sensor biases, N.
+  const FsrForces& Bias() const { return bias_; }
+
+ private:
+  FsrNoise noise_;
+  std::mt19937_64 rng_;
+  FsrForces bias_ = FsrForces::Zero();
+};
+
+}  // namespace naowalk::sim

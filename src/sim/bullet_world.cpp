@@ -1,0 +1,493 @@
+#include "naowalk/sim/bullet_world.hpp"
+
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+#include "naowalk/common/error.hpp"
+#include "naowalk/sim/mesh_loader.hpp"
+#include "naowalk/sim/urdf_kinematics.hpp"
+#include "multibody_constraints.hpp"
+
+namespace naowalk::sim {
+
+namespace {
+
+static_assert(sizeof(btScalar) == sizeof(double), "naowalk needs Bullet in double precision");
+
+// Collision groups: the robot collides with the ground only, never with itself.
+constexpr int kGroundGroup = 1;
+constexpr int kRobotGroup = 2;
+// Half size of the ground box (its top face is z = 0), m.
+constexpr double kGroundHalfSize = 50.0;
+constexpr double kGroundHalfThickness = 0.5;
+// Collision margin of convex hull meshes (added around the hull by Bullet), m.
+constexpr double kHullMargin = 0.0005;
+// Impulse bound of the hard constraints (mimic coupling, limits) per step, N m s.
+constexpr double kHardConstraintImpulse = 100.0;
+
+btVector3 ToBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+Vec3 ToEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+btQuaternion ToBt(const Mat3& R) {
+  const Quat q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+Mat3 ToEigen(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()).toRotationMatrix(); }
+btTransform ToBt(const Iso3& X) { return btTransform(ToBt(Mat3(X.linear())), ToBt(Vec3(X.translation()))); }
+
+// A rigid body of the multibody: URDF links joined by fixed joints, starting at `anchor`.
+struct Body {
+  int anchor_link = -1;
+  int parent_joint = -1;          // the movable joint whose child is the anchor (-1 for the base)
+  double mass = 0.0;
+  Vec3 p_anchor_com = Vec3::Zero();
+  Mat3 I_anchor = Mat3::Zero();   // about the CoM, anchor axes
+  Iso3 X_anchor_B = Iso3::Identity();  // Bullet frame: CoM and principal axes
+  Vec3 principal_moments = Vec3::Zero();
+};
+
+}  // namespace
+
+struct BulletWorld::Impl {
+  UrdfModel model;
+  WorldOptions options;
+
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::unique_ptr<btBoxShape> ground_shape;
+  std::unique_ptr<btRigidBody> ground;
+
+  std::vector<Body> bodies;                    // bodies[0] is the base
+  std::vector<int> body_of_link;               // URDF link -> body
+  std::vector<Iso3> X_B_link;                  // URDF link frame in its body's Bullet frame
+  std::vector<int> bullet_link_of_joint;       // movable joint -> Bullet link index, else -2
+  std::vector<ServoMotorConstraint*> motors;   // per joint, null when it has none
+  std::vector<Iso3> X_W_B;                     // body poses, updated after every step
+  std::vector<ContactPoint> contacts;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  std::vector<btVector3> scratch_omega;
+  std::vector<btVector3> scratch_vel;
+  std::vector<btQuaternion> scratch_world_to_local;
+
+  Impl(const UrdfModel& m, const WorldOptions& o) : model(m), options(o) {}
+  ~Impl() {
+    for (auto& constraint : constraints) world.removeMultiBodyConstraint(constraint.get());
+    if (body) world.removeMultiBody(body.get());
+    for (auto& collider : colliders) world.removeCollisionObject(collider.get());
+    if (ground) world.removeRigidBody(ground.get());
+  }
+
+  static int BulletIndex(int body_index) { return body_index - 1; }
+
+  void GroupBodies();
+  btCollisionShape* MakeShape(const UrdfGeometry& geometry);
+  void BuildMultiBody();
+  void UpdateBodyPoses();
+  void CollectContacts();
+};
+
+void BulletWorld::Impl::GroupBodies() {
+  const size_t link_count = model.links.size();
+  body_of_link.assign(link_count, -1);
+  std::vector<Iso3> X_anchor_link(link_count, Iso3::Identity());
+  for (size_t l = 0; l < link_count; ++l) {
+    const int parent_joint = model.links[l].parent_joint;
+    if (parent_joint < 0 || model.joints[static_cast<size_t>(parent_joint)].IsMovable()) {
+      Body b;
+      b.anchor_link = static_cast<int>(l);
+      b.parent_joint = parent_joint;
+      bodies.push_back(b);
+      body_of_link[l] = static_cast<int>(bodies.size()) - 1;
+    } else {
+      const UrdfJoint& joint = model.joints[static_cast<size_t>(parent_joint)];
+      const size_t parent = static_cast<size_t>(joint.parent_link);
+      body_of_link[l] = body_of_link[parent];
+      X_anchor_link[l] = X_anchor_link[parent] * joint.X_parent_joint;
+    }
+  }
+  // Lumped mass properties in each anchor frame, then principal axes.
+  for (size_t l = 0; l < link_count; ++l) {
+    Body& b = bodies[static_cast<size_t>(body_of_link[l])];
+    const UrdfInertial& inertial = model.links[l].inertial;
+    b.mass += inertial.mass;
+    b.p_anchor_com += inertial.mass * (X_anchor_link[l] * inertial.p_link_com);
+  }
+  for (Body& b : bodies) b.p_anchor_com /= b.mass;
+  for (size_t l = 0; l < link_count; ++l) {
+    Body& b = bodies[static_cast<size_t>(body_of_link[l])];
+    const UrdfInertial& inertial = model.links[l].inertial;
+    const Mat3 R = X_anchor_link[l].linear();
+    const Vec3 d = X_anchor_link[l] * inertial.p_link_com - b.p_anchor_com;
+    b.I_anchor += R * inertial.I_com * R.transpose() +
+                  inertial.mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  }
+  for (Body& b : bodies) {
+    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(b.I_anchor);
+    Mat3 axes = eigen.eigenvectors();
+    if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+    b.X_anchor_B.linear() = axes;
+    b.X_anchor_B.translation() = b.p_anchor_com;
+    b.principal_moments = eigen.eigenvalues();
+  }
+  X_B_link.resize(link_count);
+  for (size_t l = 0; l < link_count; ++l) {
+    X_B_link[l] = bodies[static_cast<size_t>(body_of_link[l])].X_anchor_B.inverse() *
+                  X_anchor_link[l];
+  }
+}
+
+btCollisionShape* BulletWorld::Impl::MakeShape(const UrdfGeometry& geometry) {
+  std::unique_ptr<btCollisionShape> shape;
+  switch (geometry.type) {
+    case UrdfGeometry::Type::kBox:
+      shape = std::make_unique<btBoxShape>(ToBt(Vec3(0.5 * geometry.box_size)));
+      break;
+    case UrdfGeometry::Type::kCylinder:
+      shape = std::make_unique<btCylinderShapeZ>(
+          btVector3(geometry.radius, geometry.radius, 0.5 * geometry.length));
+      break;
+    case UrdfGeometry::Type::kSphere:
+      shape = std::make_unique<btSphereShape>(geometry.radius);
+      break;
+    case UrdfGeometry::Type::kMesh: {
+      const TriangleMesh mesh = LoadMesh(geometry.mesh_path, geometry.mesh_scale);
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Vec3& p : mesh.vertices) hull->addPoint(ToBt(p), false);
+      hull->recalcLocalAabb();
+      hull->optimizeConvexHull();
+      hull->initializePolyhedralFeatures();
+      hull->setMargin(kHullMargin);
+      shape = std::move(hull);
+      break;
+    }
+  }
+  shapes.push_back(std::move(shape));
+  return shapes.back().get();
+}
+
+void BulletWorld::Impl::BuildMultiBody() {
+  const int link_count = static_cast<int>(bodies.size()) - 1;
+  const Body& base = bodies[0];
+  body = std::make_unique<btMultiBody>(link_count, base.mass, ToBt(base.principal_moments),
+                                       /*fixedBase=*/false, /*canSleep=*/false);
+  bullet_link_of_joint.assign(model.joints.size(), -2);
+  for (size_t bi = 1; bi < bodies.size(); ++bi) {
+    const Body& b = bodies[bi];
+    const UrdfJoint& joint = model.joints[static_cast<size_t>(b.parent_joint)];
+    const int parent_body = body_of_link[static_cast<size_t>(joint.parent_link)];
+    const Iso3 X_Bp_J = X_B_link[static_cast<size_t>(joint.parent_link)] * joint.X_parent_joint;
+    const Iso3& X_J_Bc = b.X_anchor_B;  // the anchor's frame is the joint frame at q = 0
+    const Mat3 R_Bc_Bp = (X_Bp_J.linear() * X_J_Bc.linear()).transpose();
+    const Vec3 axis_Bc = X_J_Bc.linear().transpose() * joint.axis;
+    const Vec3 p_Bc_pivot_to_com = X_J_Bc.linear().transpose() * X_J_Bc.translation();
+    body->setupRevolute(BulletIndex(static_cast<int>(bi)), b.mass, ToBt(b.principal_moments),
+                        BulletIndex(parent_body), ToBt(R_Bc_Bp), ToBt(axis_Bc),
+                        ToBt(Vec3(X_Bp_J.translation())), ToBt(p_Bc_pivot_to_com),
+                        /*disableParentCollision=*/true);
+    bullet_link_of_joint[static_cast<size_t>(b.parent_joint)] = BulletIndex(static_cast<int>(bi));
+  }
+  body->finalizeMultiDof();
+  body->setLinearDamping(0.0);
+  body->setAngularDamping(0.0);
+  body->setHasSelfCollision(false);
+  body->setUseGyroTerm(true);
+  world.addMultiBody(body.get(), kRobotGroup, kGroundGroup);
+
+  // One compound collision shape per body.
+  for (size_t bi = 0; bi < bodies.size(); ++bi) {
+    std::unique_ptr<btCompoundShape> compound;
+    for (size_t l = 0; l < model.links.size(); ++l) {
+      if (body_of_link[l] != static_cast<int>(bi)) continue;
+      for (const UrdfCollision& collision : model.links[l].collisions) {
+        if (!compound) compound = std::make_unique<btCompoundShape>();
+        compound->addChildShape(ToBt(Iso3(X_B_link[l] * collision.X_link_geometry)),
+                                MakeShape(collision.geometry));
+      }
+    }
+    if (!compound) continue;
+    const int bullet_index = BulletIndex(static_cast<int>(bi));
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), bullet_index);
+    collider->setCollisionShape(compound.get());
+    collider->setFriction(1.0);  // combined with the ground's: friction = options.friction
+    collider->setRestitution(0.0);
+    shapes.push_back(std::move(compound));
+    world.addCollisionObject(collider.get(), kRobotGroup, kGroundGroup);
+    if (bullet_index < 0) {
+      body->setBaseCollider(collider.get());
+    } else {
+      body->getLink(bullet_index).m_collider = collider.get();
+    }
+    colliders.push_back(std::move(collider));
+  }
+
+  // Limits, motors and mimic couplings.
+  motors.assign(model.joints.size(), nullptr);
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const UrdfJoint& joint = model.joints[j];
+    if (!joint.IsMovable()) continue;
+    const int link = bullet_link_of_joint[j];
+    if (joint.type == UrdfJointType::kRevolute) {
+      constraints.push_back(std::make_unique<ActiveLimitConstraint>(
+          body.get(), link, joint.lower, joint.upper, kHardConstraintImpulse));
+    }
+    if (joint.mimic_of < 0) {
+      std::vector<std::pair<int, double>> coupled;
+      for (size_t k = 0; k < model.joints.size(); ++k) {
+        if (model.joints[k].mimic_of == static_cast<int>(j)) {
+          coupled.emplace_back(bullet_link_of_joint[k], model.joints[k].mimic_multiplier);
+        }
+      }
+      auto motor = std::make_unique<ServoMotorConstraint>(body.get(), link, std::move(coupled));
+      motors[j] = motor.get();
+      constraints.push_back(std::move(motor));
+    } else {
+      const int master = bullet_link_of_joint[static_cast<size_t>(joint.mimic_of)];
+      constraints.push_back(std::make_unique<MimicConstraint>(
+          body.get(), link, master, joint.mimic_multiplier, joint.mimic_offset,
+          kHardConstraintImpulse));
+    }
+  }
+  for (auto& constraint : constraints) {
+    constraint->finalizeMultiDof();
+    world.addMultiBodyConstraint(constraint.get());
+  }
+}
+
+void BulletWorld::Impl::UpdateBodyPoses() {
+  const int n = body->getNumLinks();
+  X_W_B.resize(static_cast<size_t>(n) + 1);
+  // World-to-local rotations and CoM positions down the tree (Bullet's own recursion).
+  std::vector<btQuaternion>& world_to_local = scratch_world_to_local;
+  world_to_local.resize(static_cast<size_t>(n) + 1);
+  world_to_local[0] = body->getWorldToBaseRot();
+  X_W_B[0].linear() = ToEigen(world_to_local[0].inverse());
+  X_W_B[0].translation() = ToEigen(body->getBasePos());
+  for (int k = 0; k < n; ++k) {
+    const size_t parent = static_cast<size_t>(body->getParent(k) + 1);
+    const size_t self = static_cast<size_t>(k + 1);
+    world_to_local[self] = body->getParentToLocalRot(k) * world_to_local[parent];
+    X_W_B[self].linear() = ToEigen(world_to_local[self].inverse());
+    X_W_B[self].translation() = X_W_B[parent].translation() +
+                                X_W_B[self].linear() * ToEigen(body->getRVector(k));
+  }
+}
+
+void BulletWorld::Impl::CollectContacts() {
+  contacts.clear();
+  const double dt = options.dt;
+  const int manifold_count = dispatcher.getNumManifolds();
+  for (int m = 0; m < manifold_count; ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    const bool ground_is_a = manifold->getBody0() == ground.get();
+    const bool ground_is_b = manifold->getBody1() == ground.get();
+    if (!ground_is_a && !ground_is_b) continue;
+    const auto* collider =
+        btMultiBodyLinkCollider::upcast(ground_is_a ? manifold->getBody1() : manifold->getBody0());
+    if (collider == nullptr) continue;
+    const int link = bodies[static_cast<size_t>(collider->m_link + 1)].anchor_link;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      if (!(point.m_appliedImpulse > 0.0)) continue;
+      // Impulses act on body A along the normal on B and the friction directions.
+      const Vec3 impulse_on_a = ToEigen(point.m_normalWorldOnB) * point.m_appliedImpulse +
+                                ToEigen(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
+                                ToEigen(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2;
+      ContactPoint c;
+      c.link = link;
+      c.p_W = ToEigen(ground_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
+      c.n_W = ground_is_b ? ToEigen(point.m_normalWorldOnB) : Vec3(-ToEigen(point.m_normalWorldOnB));
+      c.normal_force = point.m_appliedImpulse / dt;
+      c.f_W = (ground_is_b ? impulse_on_a : Vec3(-impulse_on_a)) / dt;
+      contacts.push_back(c);
+    }
+  }
+}
+
+BulletWorld::BulletWorld(const UrdfModel& model, const WorldOptions& options)
+    : impl_(std::make_unique<Impl>(model, options)) {
+  RequireInput(options.dt > 0.0 && options.dt <= 0.01, "dt", "in (0, 0.01] s", options.dt);
+  RequireInput(options.solver_iterations >= 1, "solver_iterations", ">= 1",
+               options.solver_iterations);
+  RequireInput(options.solver_residual >= 0.0, "solver_residual", ">= 0",
+               options.solver_residual);
+  RequireInput(options.joint_row_passes >= 1, "joint_row_passes", ">= 1",
+               options.joint_row_passes);
+  RequireInput(options.friction >= 0.0, "friction", ">= 0", options.friction);
+  RequireFinite("gravity", options.gravity);
+  RequireInput(!model.links.empty(), "URDF link count", ">= 1", 0.0);
+
+  Impl& w = *impl_;
+  w.world.setGravity(btVector3(0, 0, -options.gravity));
+  btContactSolverInfo& info = w.world.getSolverInfo();
+  info.m_numIterations = options.solver_iterations;
+  info.m_leastSquaresResidualThreshold = options.solver_residual;
+  // Two friction directions per contact. No warm start of the multibody rows: carried-over
+  // impulses let self-cancelling friction between the two feet build up until the contacts
+  // chatter (measured: FSR sum off by 1 % for seconds at a time while standing).
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  info.m_numNonContactInnerIterations = options.joint_row_passes;
+
+  w.ground_shape = std::make_unique<btBoxShape>(
+      btVector3(kGroundHalfSize, kGroundHalfSize, kGroundHalfThickness));
+  w.ground_shape->initializePolyhedralFeatures();
+  btRigidBody::btRigidBodyConstructionInfo ground_info(0.0, nullptr, w.ground_shape.get());
+  ground_info.m_startWorldTransform.setIdentity();
+  ground_info.m_startWorldTransform.setOrigin(btVector3(0, 0, -kGroundHalfThickness));
+  ground_info.m_friction = options.friction;
+  ground_info.m_restitution = 0.0;
+  w.ground = std::make_unique<btRigidBody>(ground_info);
+  w.world.addRigidBody(w.ground.get(), kGroundGroup, kRobotGroup);
+
+  w.GroupBodies();
+  w.BuildMultiBody();
+  std::vector<double> zero(model.joints.size(), 0.0);
+  SetState(Iso3::Identity(), zero);
+}
+
+BulletWorld::~BulletWorld() = default;
+
+const UrdfModel& BulletWorld::Model() const { return impl_->model; }
+const WorldOptions& BulletWorld::Options() const { return impl_->options; }
+int BulletWorld::BodyCount() const { return impl_->body->getNumLinks(); }
+
+void BulletWorld::SetState(const Iso3& X_W_root, std::span<const double> q_joints) {
+  Impl& w = *impl_;
+  const std::vector<double> q = ResolveMimics(w.model, q_joints);
+  const Iso3 X_W_B0 = X_W_root * w.bodies[0].X_anchor_B;
+  w.body->setBaseWorldTransform(ToBt(X_W_B0));
+  w.body->setBaseVel(btVector3(0, 0, 0));
+  w.body->setBaseOmega(btVector3(0, 0, 0));
+  for (size_t j = 0; j < w.model.joints.size(); ++j) {
+    const int link = w.bullet_link_of_joint[j];
+    if (link < 0) continue;
+    RequireFinite("joint angle", q[j]);
+    w.body->setJointPos(link, q[j]);
+    w.body->setJointVel(link, 0.0);
+  }
+  w.body->clearForcesAndTorques();
+  w.body->forwardKinematics(w.scratch_q, w.scratch_m);
+  w.body->updateCollisionObjectWorldTransforms(w.scratch_q, w.scratch_m);
+  // Forget contacts (and their warm-start impulses) from before the jump.
+  for (auto& collider : w.colliders) {
+    if (collider->getBroadphaseHandle() != nullptr) {
+      w.broadphase.getOverlappingPairCache()->cleanProxyFromPairs(collider->getBroadphaseHandle(),
+                                                                  &w.dispatcher);
+    }
+  }
+  w.world.updateAabbs();
+  w.contacts.clear();
+  w.UpdateBodyPoses();
+}
+
+void BulletWorld::SetJointMotor(int joint, double position_target, double velocity_target,
+                                double stiffness, double damping, double max_torque) {
+  Impl& w = *impl_;
+  RequireInput(joint >= 0 && joint < static_cast<int>(w.model.joints.size()), "joint index",
+               "a model joint", joint);
+  ServoMotorConstraint* motor = w.motors[static_cast<size_t>(joint)];
+  if (motor == nullptr) {
+    throw InputError("joint '" + w.model.joints[static_cast<size_t>(joint)].name +
+                     "' has no motor (fixed or mimic joint)");
+  }
+  RequireInput(max_torque >= 0.0, "max_torque", ">= 0", max_torque);
+  RequireInput(stiffness > 0.0, "servo stiffness", "> 0", stiffness);
+  RequireInput(damping >= 0.0, "servo damping", ">= 0", damping);
+  motor->Set(position_target, velocity_target, stiffness, damping, max_torque);
+}
+
+void BulletWorld::Step() {
+  Impl& w = *impl_;
+  w.world.stepSimulation(w.options.dt, 0, w.options.dt);
+  w.UpdateBodyPoses();
+  w.CollectContacts();
+}
+
+double BulletWorld::JointPosition(int joint) const {
+  const int link = impl_->bullet_link_of_joint.at(static_cast<size_t>(joint));
+  NAOWALK_INVARIANT(link >= 0, "JointPosition of a movable joint");
+  return impl_->body->getJointPos(link);
+}
+
+double BulletWorld::JointVelocity(int joint) const {
+  const int link = impl_->bullet_link_of_joint.at(static_cast<size_t>(joint));
+  NAOWALK_INVARIANT(link >= 0, "JointVelocity of a movable joint");
+  return impl_->body->getJointVel(link);
+}
+
+double BulletWorld::JointMotorTorque(int joint) const {
+  const ServoMotorConstraint* motor = impl_->motors.at(static_cast<size_t>(joint));
+  return motor == nullptr ? 0.0 : motor->Torque(impl_->options.dt);
+}
+
+void BulletWorld::LinkPoses(std::vector<Iso3>& X_W_links) const {
+  const Impl& w = *impl_;
+  X_W_links.resize(w.model.links.size());
+  for (size_t l = 0; l < w.model.links.size(); ++l) {
+    X_W_links[l] = w.X_W_B[static_cast<size_t>(w.body_of_link[l])] * w.X_B_link[l];
+  }
+}
+
+Iso3 BulletWorld::LinkPose(int link) const {
+  const Impl& w = *impl_;
+  const size_t l = static_cast<size_t>(link);
+  return w.X_W_B.at(static_cast<size_t>(w.body_of_link.at(l))) * w.X_B_link[l];
+}
+
+void BulletWorld::LinkVelocity(int link, Vec3& omega_W, Vec3& v_W) const {
+  Impl& w = *impl_;
+  const size_t n = static_cast<size_t>(w.body->getNumLinks()) + 1;
+  w.scratch_omega.resize(n);
+  w.scratch_vel.resize(n);
+  w.body->compTreeLinkVelocities(w.scratch_omega.data(), w.scratch_vel.data());
+  const size_t b = static_cast<size_t>(w.body_of_link.at(static_cast<size_t>(link)));
+  const Mat3& R_W_B = w.X_W_B[b].linear();
+  omega_W = R_W_B * ToEigen(w.scratch_omega[b]);
+  const Vec3 v_W_com = R_W_B * ToEigen(w.scratch_vel[b]);
+  const Vec3 p_W_link = LinkPose(link).translation();
+  v_W = v_W_com + omega_W.cross(p_W_link - w.X_W_B[b].translation());
+}
+
+MomentumState BulletWorld::Momentum() const {
+  Impl& w = *impl_;
+  const size_t n = static_cast<size_t>(w.body->getNumLinks()) + 1;
+  w.scratch_omega.resize(n);
+  w.scratch_vel.resize(n);
+  w.body->compTreeLinkVelocities(w.scratch_omega.data(), w.scratch_vel.data());
+  MomentumState out;
+  Vec3 weighted_com = Vec3::Zero();
+  for (size_t b = 0; b < n; ++b) {
+    const Body& body = w.bodies[b];
+    const Mat3& R_W_B = w.X_W_B[b].linear();
+    const Vec3& p_W_com = w.X_W_B[b].translation();
+    const Vec3 omega_W = R_W_B * ToEigen(w.scratch_omega[b]);
+    const Vec3 v_W = R_W_B * ToEigen(w.scratch_vel[b]);
+    out.mass += body.mass;
+    weighted_com += body.mass * p_W_com;
+    out.P_W += body.mass * v_W;
+    out.L_W += p_W_com.cross(body.mass * v_W) +
+               R_W_B * body.principal_moments.asDiagonal() * R_W_B.transpose() * omega_W;
+  }
+  out.p_W_com = weighted_com / out.mass;
+  out.v_W_com = out.P_W / out.mass;
+  return out;
+}
+
+const std::vector<ContactPoint>& BulletWorld::Contacts() const { return impl_->contacts; }
+
+}  // namespace naowalk::sim

@@ -1,0 +1,61 @@
+#include "naowalk/sim/mesh_loader.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "naowalk/common/error.hpp"
+
+namespace naowalk::sim {
+
+namespace {
+
+Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d out;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
+      m.d3, m.d4;
+  return out;
+}
+
+void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_file_parent,
+             const Vec3& scale, TriangleMesh& out) {
+  const Eigen::Matrix4d X_file_node = X_file_parent * ToEigen(node.mTransformation);
+  for (unsigned int m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const int first = static_cast<int>(out.vertices.size());
+    for (unsigned int v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      const Eigen::Vector4d p_file = X_file_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+      out.vertices.push_back(p_file.head<3>().cwiseProduct(scale));
+    }
+    for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      out.triangles.push_back({first + static_cast<int>(face.mIndices[0]),
+                               first + static_cast<int>(face.mIndices[1]),
+                               first + static_cast<int>(face.mIndices[2])});
+    }
+  }
+  for (unsigned int c = 0; c < node.mNumChildren; ++c) {
+    AddNode(scene, *node.mChildren[c], X_file_node, scale, out);
+  }
+}
+
+}  // namespace
+
+TriangleMesh LoadMesh(const std::string& path, const Vec3& scale) {
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  AddNode(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), scale, mesh);
+  if (mesh.triangles.empty()) {
+    throw InputError("mesh file '" + path + "' holds no triangles");
+  }
+  return mesh;
+}
+
+}  // namespace naowalk::sim

@@ -1,0 +1,342 @@
+#include "naowalk/sim/nao_sim.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "naowalk/common/error.hpp"
+#include "naowalk/sim/urdf_kinematics.hpp"
+
+namespace naowalk::sim {
+
+namespace {
+
+// The neutral pose of the joints other than the legs: head straight, arms hanging at the
+// sides with slightly bent elbows, hands closed. rad.
+constexpr std::pair<std::string_view, double> kNeutralUpperBody[] = {
+    {"HeadYaw", 0.0},         {"HeadPitch", 0.0},      {"LShoulderPitch", 1.4},
+    {"LShoulderRoll", 0.15},  {"LElbowYaw", -1.2},     {"LElbowRoll", -0.5},
+    {"LWristYaw", 0.0},       {"LHand", 0.0},          {"RShoulderPitch", 1.4},
+    {"RShoulderRoll", -0.15}, {"RElbowYaw", 1.2},      {"RElbowRoll", 0.5},
+    {"RWristYaw", 0.0},       {"RHand", 0.0}};
+
+// Fallen: torso lower than this (m) or tilted more than this (rad).
+constexpr double kFallenHeight = 0.2;
+constexpr double kFallenTilt = std::numbers::pi / 4.0;
+
+// The first link up from `link` whose parent joint moves: the rigid body's anchor, the link
+// that contact points report.
+int BodyAnchor(const UrdfModel& model, int link) {
+  while (true) {
+    const int joint = model.links[static_cast<size_t>(link)].parent_joint;
+    if (joint < 0 || model.joints[static_cast<size_t>(joint)].IsMovable()) return link;
+    link = model.joints[static_cast<size_t>(joint)].parent_link;
+  }
+}
+
+WorldOptions ToWorldOptions(const SimOptions& o) {
+  WorldOptions w;
+  w.dt = o.dt;
+  w.solver_iterations = o.solver_iterations;
+  w.joint_row_passes = o.joint_row_passes;
+  w.solver_residual = o.solver_residual;
+  w.friction = o.friction;
+  w.gravity = o.gravity;
+  return w;
+}
+
+}  // namespace
+
+struct NaoSim::Impl {
+  BulletWorld world;
+  const UrdfModel& model;
+  FsrModel fsr;
+  std::vector<int> servo_of_joint;     // model joint -> index into servos (master's for a mimic)
+  std::vector<int> servo_joint;        // servo -> model joint
+  std::vector<JointServo> servos;
+  std::array<int, kLegJointCount> leg_joint{};  // LegAngles index -> model joint
+  int torso_link = 0;
+  int imu_link = -1;
+  std::array<int, 2> sole_link{};
+  std::array<int, 2> foot_body_link{};
+  std::int64_t steps = 0;
+  GroundTruth truth;
+  FsrForces fsr_readings = FsrForces::Zero();
+  MomentumState previous_momentum;
+  Vec3 previous_v_W_imu = Vec3::Zero();
+
+  Impl(const UrdfModel& loaded, const SimOptions& options)
+      : world(loaded, ToWorldOptions(options)), model(world.Model()),
+        fsr(options.fsr_noise, options.seed) {}
+
+  void ResetHistory();
+  void UpdateTruth();
+};
+
+void NaoSim::Impl::ResetHistory() {
+  previous_momentum = world.Momentum();
+  Vec3 omega;
+  world.LinkVelocity(imu_link, omega, previous_v_W_imu);
+  UpdateTruth();
+}
+
+void NaoSim::Impl::UpdateTruth() {
+  const double dt = world.Options().dt;
+  const double g = world.Options().gravity;
+  GroundTruth& t = truth;
+  t.time_s = static_cast<double>(steps) * dt;
+  t.X_W_torso = world.LinkPose(torso_link);
+  const auto& contacts = world.Contacts();
+  t.total_normal_force = 0.0;
+  Vec3 weighted = Vec3::Zero();
+  std::array<double, 2> normal_force{};
+  std::array<Vec2, 2> p_S_cop{Vec2::Zero(), Vec2::Zero()};
+  for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+    const size_t f = static_cast<size_t>(foot);
+    t.X_W_sole[f] = world.LinkPose(sole_link[f]);
+    t.feet[f] = SummariseFootContact(contacts, foot_body_link[f], t.X_W_sole[f]);
+    t.total_normal_force += t.feet[f].normal_force;
+    weighted += t.feet[f].normal_force * t.feet[f].p_W_cop;
+    normal_force[f] = t.feet[f].normal_force;
+    p_S_cop[f] = t.feet[f].p_S_cop;
+  }
+  if (t.total_normal_force > 0.0) t.p_W_cop = weighted / t.total_normal_force;  // eq. 82
+  t.other_contact_force = 0.0;
+  for (const ContactPoint& c : contacts) {
+    if (c.link != foot_body_link[0] && c.link != foot_body_link[1]) {
+      t.other_contact_force += c.normal_force;
+    }
+  }
+  fsr_readings = fsr.Read(normal_force, p_S_cop);
+
+  const MomentumState momentum = world.Momentum();
+  t.p_W_com = momentum.p_W_com;
+  t.v_W_com = momentum.v_W_com;
+  const Vec3 dP = (momentum.P_W - previous_momentum.P_W) / dt;
+  const Vec3 dL = (momentum.L_W - previous_momentum.L_W) / dt;
+  t.zmp_valid = ZmpFromMomentumRate(momentum.mass, g, momentum.p_W_com, dP, dL, t.p_W_zmp);
+  previous_momentum = momentum;
+
+  const Iso3 X_W_imu = world.LinkPose(imu_link);
+  Vec3 omega_W;
+  Vec3 v_W_imu;
+  world.LinkVelocity(imu_link, omega_W, v_W_imu);
+  const Mat3 R_imu_W = X_W_imu.linear().transpose();
+  t.imu.q_W_imu = Quat(X_W_imu.linear());
+  t.imu.omega_imu = R_imu_W * omega_W;
+  const Vec3 a_W = (v_W_imu - previous_v_W_imu) / dt;
+  t.imu.specific_force_imu = R_imu_W * (a_W - Vec3(0.0, 0.0, -g));
+  previous_v_W_imu = v_W_imu;
+}
+
+NaoSim::NaoSim(const SimOptions& options) : options_(options) {
+  RequireInput(options.servo_full_torque_error > 0.0, "servo_full_torque_error", "> 0",
+               options.servo_full_torque_error);
+  RequireInput(options.servo_damping_time >= 0.0, "servo_damping_time", ">= 0",
+               options.servo_damping_time);
+  const UrdfModel loaded = LoadUrdfModel(options.urdf_path);
+  impl_ = std::make_unique<Impl>(loaded, options);
+  Impl& s = *impl_;
+  const UrdfModel& model = s.model;
+  s.servo_of_joint.assign(model.joints.size(), -1);
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const UrdfJoint& joint = model.joints[j];
+    if (!joint.IsIndependent()) continue;
+    ServoLimits limits;
+    limits.lower = joint.type == UrdfJointType::kRevolute ? joint.lower : -1e9;
+    limits.upper = joint.type == UrdfJointType::kRevolute ? joint.upper : 1e9;
+    limits.max_velocity = joint.max_velocity;
+    limits.max_effort = joint.max_effort;
+    if (!(limits.max_velocity > 0.0 && limits.max_effort > 0.0)) {
+      throw InputError("URDF " + model.source + ": joint '" + joint.name +
+                       "' needs velocity and effort limits > 0 for its servo");
+    }
+    s.servo_of_joint[j] = static_cast<int>(s.servos.size());
+    s.servo_joint.push_back(static_cast<int>(j));
+    s.servos.emplace_back(limits);
+  }
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const int master = model.joints[j].mimic_of;
+    if (master >= 0) s.servo_of_joint[j] = s.servo_of_joint[static_cast<size_t>(master)];
+  }
+  for (int i = 0; i < kLegJointCount; ++i) {
+    s.leg_joint[static_cast<size_t>(i)] = model.JointIndex(kLegJointNames[static_cast<size_t>(i)]);
+  }
+  const int left_hyp = s.leg_joint[LegOffset(Foot::kLeft) + kHipYawPitch];
+  const int right_hyp = s.leg_joint[LegOffset(Foot::kRight) + kHipYawPitch];
+  if (model.joints[static_cast<size_t>(right_hyp)].mimic_of != left_hyp) {
+    throw InputError("URDF " + model.source +
+                     ": RHipYawPitch must be a <mimic> of LHipYawPitch (one motor)");
+  }
+  for (int i = 0; i < kFsrCount; ++i) model.LinkIndex(kFsrNames[static_cast<size_t>(i)]);
+  s.imu_link = model.LinkIndex("imu");
+  s.sole_link = {model.LinkIndex("l_sole"), model.LinkIndex("r_sole")};
+  s.foot_body_link = {BodyAnchor(model, s.sole_link[0]), BodyAnchor(model, s.sole_link[1])};
+  PlaceStanding(LegAngles::Zero());
+}
+
+NaoSim::~NaoSim() = default;
+
+void NaoSim::PlaceStanding(const LegAngles& q_legs) {
+  Impl& s = *impl_;
+  const UrdfModel& model = s.model;
+  RequireInput(std::abs(q_legs[kHipYawPitch] - q_legs[kJointsPerLeg + kHipYawPitch]) <= 1e-9,
+               "RHipYawPitch angle", "equal to LHipYawPitch", q_legs[kJointsPerLeg + kHipYawPitch]);
+  std::vector<double> q(model.joints.size(), 0.0);
+  for (const auto& [name, angle] : kNeutralUpperBody) {
+    const int j = model.FindJoint(name);
+    if (j >= 0) q[static_cast<size_t>(j)] = angle;
+  }
+  for (int i = 0; i < kLegJointCount; ++i) q[static_cast<size_t>(s.leg_joint[static_cast<size_t>(i)])] = q_legs[i];
+  // Soles relative to the torso, then the torso rotated so the left sole is level and aligned
+  // with the world axes, shifted so the lower sole touches z = 0 and the soles' midpoint is
+  // above the origin.
+  const std::vector<Iso3> X_T_links = sim::LinkPoses(model, Iso3::Identity(), q);
+  const Iso3& X_T_lsole = X_T_links[static_cast<size_t>(s.sole_link[0])];
+  const Iso3& X_T_rsole = X_T_links[static_cast<size_t>(s.sole_link[1])];
+  Iso3 X_W_torso = Iso3::Identity();
+  X_W_torso.linear() = X_T_lsole.linear().transpose();
+  const Vec3 p_W_l = X_W_torso * X_T_lsole.translation();
+  const Vec3 p_W_r = X_W_torso * X_T_rsole.translation();
+  const Vec3 mid = 0.5 * (p_W_l + p_W_r);
+  X_W_torso.translation() = -Vec3(mid.x(), mid.y(), std::min(p_W_l.z(), p_W_r.z()));
+  s.steps = 0;
+  PoseRobot(X_W_torso, q);
+  SetStiffness(1.0);
+}
+
+void NaoSim::PoseRobot(const Iso3& X_W_torso, std::span<const double> q_joints) {
+  Impl& s = *impl_;
+  s.world.SetState(X_W_torso, q_joints);
+  for (size_t i = 0; i < s.servos.size(); ++i) {
+    s.servos[i].Reset(s.world.JointPosition(s.servo_joint[i]));
+  }
+  s.ResetHistory();
+}
+
+void NaoSim::Advance(double seconds) {
+  Impl& s = *impl_;
+  const double dt = options_.dt;
+  RequireInput(seconds >= 0.0, "seconds", ">= 0", seconds);
+  const double steps = std::round(seconds / dt);
+  RequireInput(std::abs(steps * dt - seconds) <= 1e-6 * dt, "seconds",
+               "a whole number of physics steps of " + std::to_string(dt) + " s", seconds);
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(steps); ++k) {
+    for (size_t i = 0; i < s.servos.size(); ++i) {
+      JointServo& servo = s.servos[i];
+      servo.Advance(dt);
+      const double stiffness = servo.Limits().max_effort / options_.servo_full_torque_error;
+      s.world.SetJointMotor(s.servo_joint[i], servo.Setpoint(), servo.SetpointVelocity(),
+                            stiffness, stiffness * options_.servo_damping_time, servo.MaxTorque());
+    }
+    s.world.Step();
+    ++s.steps;
+    s.UpdateTruth();
+  }
+}
+
+double NaoSim::TimeS() const { return static_cast<double>(impl_->steps) * options_.dt; }
+
+LegAngles NaoSim::ReferenceLegAngles() const {
+  const Impl& s = *impl_;
+  LegAngles q;
+  for (int i = 0; i < kLegJointCount; ++i) {
+    const int servo = s.servo_of_joint[static_cast<size_t>(s.leg_joint[static_cast<size_t>(i)])];
+    q[i] = s.servos[static_cast<size_t>(servo)].Setpoint();
+  }
+  return q;
+}
+
+LegAngles NaoSim::MeasuredLegAngles() const {
+  const Impl& s = *impl_;
+  LegAngles q;
+  for (int i = 0; i < kLegJointCount; ++i) {
+    const double angle = s.world.JointPosition(s.leg_joint[static_cast<size_t>(i)]);
+    q[i] = options_.quantise_encoders ? QuantiseEncoder(angle) : angle;
+  }
+  return q;
+}
+
+FsrForces NaoSim::ReadFsrs() const { return impl_->fsr_readings; }
+
+void NaoSim::SetLegTargets(const LegAngles& targets, double speed_fraction) {
+  Impl& s = *impl_;
+  const double left_hyp = targets[LegOffset(Foot::kLeft) + kHipYawPitch];
+  const double right_hyp = targets[LegOffset(Foot::kRight) + kHipYawPitch];
+  RequireInput(std::abs(left_hyp - right_hyp) <= 1e-9, "RHipYawPitch target",
+               "equal to the LHipYawPitch target (one motor)", right_hyp);
+  RequireInput(speed_fraction > 0.0 && speed_fraction <= 1.0, "speed_fraction", "in (0, 1]",
+               speed_fraction);
+  for (int i = 0; i < kLegJointCount; ++i) {
+    const int joint = s.leg_joint[static_cast<size_t>(i)];
+    if (s.model.joints[static_cast<size_t>(joint)].mimic_of >= 0) continue;
+    s.servos[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(joint)])].SetTarget(
+        targets[i], speed_fraction);
+  }
+}
+
+void NaoSim::SetJointTarget(std::string_view joint, double angle, double speed_fraction) {
+  Impl& s = *impl_;
+  const int j = s.model.JointIndex(joint);
+  if (!s.model.joints[static_cast<size_t>(j)].IsIndependent()) {
+    throw InputError("joint '" + std::string(joint) + "' is not an independent joint");
+  }
+  s.servos[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(j)])].SetTarget(
+      angle, speed_fraction);
+}
+
+void NaoSim::SetStiffness(double stiffness) {
+  for (JointServo& servo : impl_->servos) servo.SetStiffness(stiffness);
+}
+
+double NaoSim::JointAngle(std::string_view joint) const {
+  const Impl& s = *impl_;
+  const int j = s.model.JointIndex(joint);
+  RequireInput(s.model.joints[static_cast<size_t>(j)].IsMovable(), "JointAngle joint",
+               "a movable joint", j);
+  return s.world.JointPosition(j);
+}
+
+double NaoSim::JointSetpoint(std::string_view joint) const {
+  const Impl& s = *impl_;
+  const int j = s.model.JointIndex(joint);
+  const int servo = s.servo_of_joint[static_cast<size_t>(j)];
+  RequireInput(servo >= 0, "JointSetpoint joint", "a movable joint", j);
+  return s.servos[static_cast<size_t>(servo)].Setpoint();
+}
+
+double NaoSim::JointTorque(std::string_view joint) const {
+  const Impl& s = *impl_;
+  return s.world.JointMotorTorque(s.model.JointIndex(joint));
+}
+
+std::vector<double> NaoSim::JointAngles() const {
+  const Impl& s = *impl_;
+  std::vector<double> q(s.model.joints.size(), 0.0);
+  for (size_t j = 0; j < q.size(); ++j) {
+    if (s.model.joints[j].IsMovable()) q[j] = s.world.JointPosition(static_cast<int>(j));
+  }
+  return q;
+}
+
+GroundTruth NaoSim::Truth() const { return impl_->truth; }
+
+bool NaoSim::HasFallen() const {
+  const Iso3& X_W_torso = impl_->truth.X_W_torso;
+  const double cos_tilt = X_W_torso.linear()(2, 2);
+  return X_W_torso.translation().z() < kFallenHeight || cos_tilt < std::cos(kFallenTilt);
+}
+
+std::vector<LinkPose> NaoSim::LinkPoses() const {
+  const Impl& s = *impl_;
+  std::vector<Iso3> X_W_links;
+  s.world.LinkPoses(X_W_links);
+  std::vector<LinkPose> out(X_W_links.size());
+  for (size_t l = 0; l < out.size(); ++l) out[l] = {s.model.links[l].name, X_W_links[l]};
+  return out;
+}
+
+const UrdfModel& NaoSim::Model() const { return impl_->model; }
+const BulletWorld& NaoSim::World() const { return impl_->world; }
+
+}  // namespace naowalk::sim
