@@ -176,6 +176,8 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
 }
 
 NaoSim::~NaoSim() = default;
+NaoSim::NaoSim(NaoSim&&) noexcept = default;
+NaoSim& NaoSim::operator=(NaoSim&&) noexcept = default;
 
 void NaoSim::PlaceStanding(const LegAngles& q_legs) {
   Impl& s = *impl_;

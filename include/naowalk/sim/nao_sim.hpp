@@ -49,6 +49,8 @@ class NaoSim : public control::Robot {
   // a model without the NAO's leg joints, sole frames (l_sole, r_sole), FSR frames or imu frame.
   explicit NaoSim(const SimOptions& options);
   ~NaoSim() override;
+  NaoSim(NaoSim&&) noexcept;
+  NaoSim& operator=(NaoSim&&) noexcept;
 
   // Teleports the robot to leg angles q_legs with the other joints at the neutral pose (head
   // straight, arms hanging at the sides), the left sole flat on the ground (z = 0) and the

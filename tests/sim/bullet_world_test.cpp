@@ -1,0 +1,128 @@
+#include "naowalk/sim/bullet_world.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "naowalk/common/error.hpp"
+#include "naowalk/sim/urdf_kinematics.hpp"
+#include "stl_box.hpp"
+#include "test_support.hpp"
+
+namespace naowalk::sim {
+namespace {
+
+using testing::MaxAbsDiff;
+
+Iso3 RandomPose(std::mt19937_64& rng) {
+  Iso3 X = Iso3::Identity();
+  const Vec3 axis(testing::Uniform(rng, -1, 1), testing::Uniform(rng, -1, 1),
+                  testing::Uniform(rng, -1, 1));
+  X.linear() = Eigen::AngleAxisd(testing::Uniform(rng, -3, 3), axis.normalized()).toRotationMatrix();
+  X.translation() = Vec3(testing::Uniform(rng, -1, 1), testing::Uniform(rng, -1, 1),
+                         testing::Uniform(rng, 0.5, 2.0));
+  return X;
+}
+
+TEST_CASE("Bullet's link poses equal the URDF tree kinematics", "[sim]") {
+  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  BulletWorld world(model, WorldOptions{});
+  CHECK(world.BodyCount() == 26);  // 26 revolute joints; fixed frames merged into their bodies
+  auto rng = testing::SeededRng(11);
+  std::vector<Iso3> X_bullet;
+  double worst = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> q(model.joints.size());
+    for (double& x : q) x = testing::Uniform(rng, -1.5, 1.5);
+    const Iso3 X_W_root = RandomPose(rng);
+    world.SetState(X_W_root, q);
+    world.LinkPoses(X_bullet);
+    const std::vector<Iso3> X_tree = LinkPoses(model, X_W_root, q);
+    for (size_t l = 0; l < X_tree.size(); ++l) {
+      worst = std::max(worst, MaxAbsDiff(X_bullet[l].matrix(), X_tree[l].matrix()));
+    }
+    const MomentumState m = world.Momentum();
+    REQUIRE(MaxAbsDiff(m.p_W_com, CenterOfMass(model, X_tree)) < 1e-12);
+  }
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("in free fall the momentum changes by gravity alone", "[sim]") {
+  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  WorldOptions options;
+  BulletWorld world(model, options);
+  // Joints free (no motor torque) and inside their limits: gravity alone moves every link alike.
+  std::vector<double> q(model.joints.size(), 0.0);
+  for (size_t j = 0; j < q.size(); ++j) {
+    if (model.joints[j].type == UrdfJointType::kRevolute) {
+      q[j] = 0.5 * (model.joints[j].lower + model.joints[j].upper);
+    }
+  }
+  Iso3 X = Iso3::Identity();
+  X.translation() = Vec3(0, 0, 3.0);
+  world.SetState(X, q);
+  const MomentumState start = world.Momentum();
+  const int steps = 200;
+  for (int k = 0; k < steps; ++k) world.Step();
+  const MomentumState end = world.Momentum();
+  const double t = steps * options.dt;
+  const double mg = model.TotalMass() * options.gravity;
+  CHECK(world.Contacts().empty());
+  CHECK(MaxAbsDiff(end.P_W - start.P_W, Vec3(0, 0, -mg * t)) < 1e-9);
+  // About the world origin gravity's moment is p_com x m g (p_com moves only along z here).
+  const Vec3 moment = start.p_W_com.cross(Vec3(0, 0, -mg));
+  CHECK(MaxAbsDiff(end.L_W - start.L_W, Vec3(moment * t)) < 1e-9);
+  CHECK(end.mass == Approx(model.TotalMass()).epsilon(1e-14));
+}
+
+TEST_CASE("an STL box collides through assimp and rests at its half height", "[sim]") {
+  const auto path = std::filesystem::temp_directory_path() / "naowalk_bullet_world_box.stl";
+  const Vec3 half(0.05, 0.04, 0.03);
+  testing::WriteStlBox(path.string(), half);
+  const std::string xml = R"(<?xml version="1.0"?>
+<robot name="crate">
+  <link name="crate">
+    <inertial><mass value="0.5"/>
+      <inertia ixx="3e-4" iyy="4e-4" izz="5e-4" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><geometry><mesh filename=")" + path.string() + R"("/></geometry></collision>
+  </link>
+</robot>)";
+  const UrdfModel model = ParseUrdfModel(xml, ".", "crate");
+  REQUIRE(model.links[0].collisions[0].geometry.type == UrdfGeometry::Type::kMesh);
+  WorldOptions options;
+  BulletWorld world(model, options);
+  Iso3 X = Iso3::Identity();
+  X.translation() = Vec3(0, 0, half.z() + 0.02);
+  world.SetState(X, std::vector<double>{});
+  for (int k = 0; k < 1000; ++k) world.Step();
+  const Iso3 X_rest = world.LinkPose(0);
+  // Resting on the ground: the centre at the half height (collision margin 0.5 mm), level.
+  CHECK(X_rest.translation().z() == Approx(half.z()).margin(1e-3));
+  CHECK(MaxAbsDiff(X_rest.linear(), Mat3::Identity()) < 1e-3);
+  double normal = 0.0;
+  for (const ContactPoint& c : world.Contacts()) normal += c.normal_force;
+  CHECK(normal == Approx(0.5 * options.gravity).epsilon(1e-3));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("fixed and mimic joints have no motor", "[sim]") {
+  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  BulletWorld world(model, WorldOptions{});
+  CHECK_THROWS_WITH(world.SetJointMotor(model.JointIndex("RHipYawPitch"), 0, 0, 1, 0, 1),
+                    Catch::Contains("'RHipYawPitch' has no motor"));
+  CHECK_THROWS_AS(world.SetJointMotor(model.JointIndex("l_sole_joint"), 0, 0, 1, 0, 1),
+                  InputError);
+  CHECK_THROWS_AS(world.SetJointMotor(model.JointIndex("LKneePitch"), 0, 0, 0, 0, 1), InputError);
+}
+
+TEST_CASE("bad world options are rejected by name", "[sim]") {
+  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  WorldOptions options;
+  options.dt = 0.0;
+  CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("dt must be"));
+  options = WorldOptions{};
+  options.solver_iterations = 0;
+  CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("solver_iterations"));
+}
+
+}  // namespace
+}  // namespace naowalk::sim

@@ -1,0 +1,42 @@
+#include "naowalk/sim/mesh_loader.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "naowalk/common/error.hpp"
+#include "stl_box.hpp"
+
+namespace naowalk::sim {
+namespace {
+
+TEST_CASE("an STL box loads as 12 outward triangles with the scale applied", "[sim]") {
+  const auto path = std::filesystem::temp_directory_path() / "naowalk_mesh_loader_box.stl";
+  testing::WriteStlBox(path.string(), Vec3(0.1, 0.2, 0.3));
+  const TriangleMesh mesh = LoadMesh(path.string(), Vec3(2.0, 1.0, 0.5));
+  CHECK(mesh.triangles.size() == 12);
+  Vec3 lo = Vec3::Constant(1e9), hi = Vec3::Constant(-1e9);
+  for (const Vec3& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  CHECK(hi.x() == Approx(0.2));
+  CHECK(hi.y() == Approx(0.2));
+  CHECK(hi.z() == Approx(0.15));
+  CHECK(lo.x() == Approx(-0.2));
+  // Every face normal points away from the centre.
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[static_cast<size_t>(t[0])];
+    const Vec3& b = mesh.vertices[static_cast<size_t>(t[1])];
+    const Vec3& c = mesh.vertices[static_cast<size_t>(t[2])];
+    CHECK((b - a).cross(c - a).dot((a + b + c) / 3.0) > 0.0);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("an unreadable mesh file is named in the error", "[sim]") {
+  CHECK_THROWS_WITH(LoadMesh("/nonexistent/box.stl"),
+                    Catch::Contains("mesh file '/nonexistent/box.stl' cannot be read"));
+}
+
+}  // namespace
+}  // namespace naowalk::sim

@@ -1,0 +1,269 @@
+#include "naowalk/sim/nao_sim.hpp"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "naowalk/common/error.hpp"
+#include "naowalk/sim/standing_pose.hpp"
+#include "test_support.hpp"
+
+namespace naowalk::sim {
+namespace {
+
+using testing::MaxAbsDiff;
+
+constexpr double kStandingHeight = 0.30;  // the walk's default zc, m
+
+// Convex hull (counter-clockwise) of points in the plane: Andrew's monotone chain.
+std::vector<Vec2> ConvexHull(std::vector<Vec2> p) {
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  const auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Vec2> hull(2 * p.size());
+  size_t k = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], p[i - 1]) <= 0) --k;
+    hull[k++] = p[i - 1];
+  }
+  hull.resize(k - 1);
+  return hull;
+}
+
+// Signed distance of q inside a counter-clockwise convex polygon (> 0 inside), m.
+double InsideMargin(const std::vector<Vec2>& hull, const Vec2& q) {
+  double margin = 1e9;
+  for (size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a = hull[i];
+    const Vec2 b = hull[(i + 1) % hull.size()];
+    const Vec2 edge = (b - a).normalized();
+    margin = std::min(margin, edge.x() * (q - a).y() - edge.y() * (q - a).x());
+  }
+  return margin;
+}
+
+// The support polygon: hull of both soles' corners (SoleOutline) on the ground.
+std::vector<Vec2> SupportPolygon(const GroundTruth& t) {
+  const SoleOutline sole;
+  std::vector<Vec2> corners;
+  for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+    for (double x : {-sole.back, sole.front}) {
+      for (double y : {sole.YMin(foot), sole.YMax(foot)}) {
+        corners.push_back((t.X_W_sole[static_cast<size_t>(foot)] * Vec3(x, y, 0)).head<2>());
+      }
+    }
+  }
+  return ConvexHull(corners);
+}
+
+// The CoP of eq. 82 over the 8 FSRs, each placed by its foot's true sole pose.
+Vec2 FsrCop(const FsrForces& f, const GroundTruth& t) {
+  Vec2 weighted = Vec2::Zero();
+  for (int i = 0; i < kFsrCount; ++i) {
+    const Foot foot = i < kFsrPerFoot ? Foot::kLeft : Foot::kRight;
+    const auto& p = kFsrPositionsInSole[static_cast<size_t>(i)];
+    weighted += f[i] * (t.X_W_sole[static_cast<size_t>(foot)] * Vec3(p[0], p[1], 0)).head<2>();
+  }
+  return weighted / f.sum();
+}
+
+NaoSim StandingSim(const SimOptions& options = SimOptions{}) {
+  NaoSim sim(options);
+  sim.PlaceStanding(StandingLegAngles(sim.Model(), kStandingHeight));
+  return sim;
+}
+
+TEST_CASE("standing 10 s: no fall, no drift, FSRs carry the weight at the contact CoP", "[sim]") {
+  NaoSim sim(SimOptions{});
+  const LegAngles q_stand = StandingLegAngles(sim.Model(), kStandingHeight);
+  sim.PlaceStanding(q_stand);
+  const GroundTruth start = sim.Truth();
+  CHECK(start.X_W_torso.translation().z() == Approx(kStandingHeight).epsilon(1e-12));
+  const double mg = sim.Model().TotalMass() * sim.Options().gravity;
+  double worst_sum = 0.0, worst_cop = 0.0, worst_zmp_margin = 1e9, worst_cop_margin = 1e9;
+  const double settle = 0.1;  // s after the placement
+  while (sim.TimeS() < 10.0 - 1e-9) {
+    sim.Advance(sim.Options().dt);
+    if (sim.TimeS() < settle) continue;
+    const GroundTruth t = sim.Truth();
+    const FsrForces f = sim.ReadFsrs();
+    worst_sum = std::max(worst_sum, std::abs(f.sum() / mg - 1.0));
+    worst_cop = std::max(worst_cop, (FsrCop(f, t) - t.p_W_cop.head<2>()).norm());
+    const std::vector<Vec2> support = SupportPolygon(t);
+    REQUIRE(t.zmp_valid);
+    worst_zmp_margin = std::min(worst_zmp_margin, InsideMargin(support, t.p_W_zmp.head<2>()));
+    worst_cop_margin = std::min(worst_cop_margin, InsideMargin(support, t.p_W_cop.head<2>()));
+  }
+  const GroundTruth end = sim.Truth();
+  CHECK_FALSE(sim.HasFallen());
+  CHECK((end.X_W_torso.translation() - start.X_W_torso.translation()).norm() < 0.005);
+  CHECK(worst_sum < 0.01);
+  CHECK(worst_cop < 0.002);
+  CHECK(worst_zmp_margin > 0.0);
+  CHECK(worst_cop_margin > 0.0);
+  // Standing still: the reference angles are the commanded pose, the encoders close to it.
+  CHECK(MaxAbsDiff(sim.ReferenceLegAngles(), q_stand) < 1e-12);
+  CHECK(MaxAbsDiff(sim.MeasuredLegAngles(), q_stand) < 0.01);
+  // The ideal IMU at rest: level, still, reading +g up.
+  CHECK(end.imu.omega_imu.norm() < 0.01);
+  CHECK(MaxAbsDiff(end.imu.specific_force_imu, Vec3(0, 0, sim.Options().gravity)) < 0.05);
+}
+
+TEST_CASE("placement: soles level on the ground, their midpoint above the origin", "[sim]") {
+  NaoSim sim = StandingSim();
+  const GroundTruth t = sim.Truth();
+  for (const Iso3& X : t.X_W_sole) {
+    CHECK(X.translation().z() == Approx(0.0).margin(1e-12));
+    CHECK(MaxAbsDiff(X.linear(), Mat3::Identity()) < 1e-12);
+  }
+  const Vec3 mid = 0.5 * (t.X_W_sole[0].translation() + t.X_W_sole[1].translation());
+  CHECK(mid.head<2>().norm() < 1e-12);
+  CHECK(sim.TimeS() == 0.0);
+  CHECK_FALSE(sim.HasFallen());
+}
+
+TEST_CASE("a servo told to go far at fraction 0.5 moves at half its maximum speed", "[sim]") {
+  for (const char* joint : {"HeadYaw", "LShoulderPitch"}) {
+    NaoSim sim = StandingSim();
+    const UrdfJoint& j = sim.Model().joints[static_cast<size_t>(sim.Model().JointIndex(joint))];
+    const double start = sim.JointAngle(joint);
+    const double target = j.lower + 0.05;  // far away: more than 1 rad of travel
+    sim.SetJointTarget(joint, target, 0.5);
+    // Fit a line to the measured angle over the middle of the travel.
+    std::vector<double> t_s, q;
+    while (true) {
+      sim.Advance(sim.Options().dt);
+      const double travelled = (start - sim.JointAngle(joint)) / (start - target);
+      if (travelled > 0.8) break;
+      if (travelled > 0.2) {
+        t_s.push_back(sim.TimeS());
+        q.push_back(sim.JointAngle(joint));
+      }
+    }
+    const double n = static_cast<double>(q.size());
+    double st = 0, sq = 0, stt = 0, stq = 0;
+    for (size_t i = 0; i < q.size(); ++i) {
+      st += t_s[i];
+      sq += q[i];
+      stt += t_s[i] * t_s[i];
+      stq += t_s[i] * q[i];
+    }
+    const double slope = (n * stq - st * sq) / (n * stt - st * st);
+    INFO(joint);
+    CHECK(n > 50);
+    CHECK(std::abs(slope) == Approx(0.5 * j.max_velocity).epsilon(0.02));
+    CHECK(sim.JointSetpoint(joint) < start);
+  }
+}
+
+TEST_CASE("the HipYawPitch pair stays coupled within 1e-4 rad under load", "[sim]") {
+  NaoSim sim = StandingSim();
+  const LegAngles q_stand = sim.ReferenceLegAngles();
+  sim.Advance(0.2);
+  // Turning both hip yaw-pitch joints while the feet stand on the ground loads the coupling.
+  LegAngles targets = q_stand;
+  targets[LegOffset(Foot::kLeft) + kHipYawPitch] = -0.3;
+  targets[LegOffset(Foot::kRight) + kHipYawPitch] = -0.3;
+  sim.SetLegTargets(targets, 0.2);
+  double worst = 0.0, peak_torque = 0.0;
+  for (int k = 0; k < 1500; ++k) {
+    sim.Advance(sim.Options().dt);
+    worst = std::max(worst, std::abs(sim.JointAngle("LHipYawPitch") - sim.JointAngle("RHipYawPitch")));
+    peak_torque = std::max(peak_torque, std::abs(sim.JointTorque("LHipYawPitch")));
+  }
+  CHECK(peak_torque > 1.0);  // N m: the motor really worked against the stance
+  CHECK(sim.JointAngle("LHipYawPitch") == Approx(-0.3).margin(0.01));
+  CHECK(worst < 1e-4);
+  CHECK(sim.ReferenceLegAngles()[LegOffset(Foot::kRight) + kHipYawPitch] ==
+        sim.ReferenceLegAngles()[LegOffset(Foot::kLeft) + kHipYawPitch]);
+}
+
+TEST_CASE("two runs with the same options and commands agree exactly", "[sim]") {
+  SimOptions options;
+  options.fsr_noise = FsrNoise{0.2, 0.1};
+  options.seed = 5;
+  NaoSim a = StandingSim(options);
+  NaoSim b = StandingSim(options);
+  LegAngles targets = a.ReferenceLegAngles();
+  targets[kKneePitch] += 0.1;
+  for (NaoSim* sim : {&a, &b}) {
+    sim->SetLegTargets(targets, 0.3);
+    sim->Advance(0.3);
+  }
+  CHECK(a.JointAngles() == b.JointAngles());
+  CHECK(a.ReadFsrs() == b.ReadFsrs());
+  CHECK(a.Truth().p_W_zmp == b.Truth().p_W_zmp);
+  CHECK(a.Truth().X_W_torso.matrix() == b.Truth().X_W_torso.matrix());
+}
+
+TEST_CASE("with the noise model a lifted foot's sensors read a small force", "[sim]") {
+  SimOptions options;
+  options.fsr_noise = FsrNoise{0.3, 0.02};
+  options.seed = 9;
+  NaoSim sim(options);
+  // Held 5 cm above the ground: every sensor in the air.
+  std::vector<double> q(sim.Model().joints.size(), 0.0);
+  Iso3 X = Iso3::Identity();
+  X.translation() = Vec3(0, 0, 0.33309 + 0.05);
+  sim.PoseRobot(X, q);
+  sim.Advance(0.002);
+  const FsrForces f = sim.ReadFsrs();
+  CHECK(sim.Truth().total_normal_force == 0.0);
+  CHECK(f.sum() > 0.0);
+  CHECK(f.maxCoeff() < 0.3 + 0.1);
+}
+
+TEST_CASE("encoder quantisation puts measured angles on the 0.1 degree grid", "[sim]") {
+  SimOptions options;
+  options.quantise_encoders = true;
+  NaoSim sim = StandingSim(options);
+  sim.Advance(0.05);
+  const LegAngles q = sim.MeasuredLegAngles();
+  const double step = 0.1 * std::numbers::pi / 180.0;
+  for (int i = 0; i < kLegJointCount; ++i) {
+    CHECK(std::abs(q[i] / step - std::round(q[i] / step)) < 1e-9);
+    CHECK(std::abs(q[i] - sim.JointAngle(kLegJointNames[static_cast<size_t>(i)])) <= 0.5 * step + 1e-12);
+  }
+}
+
+TEST_CASE("with no stiffness the robot collapses and is reported fallen", "[sim]") {
+  NaoSim sim = StandingSim();
+  sim.SetStiffness(0.0);
+  sim.Advance(2.0);
+  CHECK(sim.HasFallen());
+}
+
+TEST_CASE("robot commands are checked", "[sim]") {
+  NaoSim sim = StandingSim();
+  LegAngles targets = sim.ReferenceLegAngles();
+  targets[LegOffset(Foot::kRight) + kHipYawPitch] += 0.1;
+  CHECK_THROWS_WITH(sim.SetLegTargets(targets, 0.5),
+                    Catch::Contains("RHipYawPitch target must be equal to the LHipYawPitch target"));
+  CHECK_THROWS_WITH(sim.SetLegTargets(sim.ReferenceLegAngles(), 0.0),
+                    Catch::Contains("speed_fraction must be in (0, 1]"));
+  CHECK_THROWS_WITH(sim.Advance(0.0015), Catch::Contains("a whole number of physics steps"));
+  CHECK_THROWS_WITH(sim.SetJointTarget("RHipYawPitch", 0.0, 0.5),
+                    Catch::Contains("not an independent joint"));
+  SimOptions missing;
+  missing.urdf_path = "urdf/none.urdf";
+  CHECK_THROWS_AS(NaoSim(missing), InputError);
+}
+
+TEST_CASE("link poses for rendering name every URDF link", "[sim]") {
+  NaoSim sim = StandingSim();
+  const std::vector<LinkPose> poses = sim.LinkPoses();
+  REQUIRE(poses.size() == sim.Model().links.size());
+  CHECK(poses[0].name == "torso");
+  CHECK(MaxAbsDiff(poses[0].X_W_link.matrix(), sim.Truth().X_W_torso.matrix()) == 0.0);
+}
+
+}  // namespace
+}  // namespace naowalk::sim
