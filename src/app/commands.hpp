@@ -10,6 +10,12 @@ namespace naowalk::app {
 // The process's exit codes.
 enum ExitCode : int { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2 };
 
+// naowalk info [--urdf FILE]: links, joints with limits, total mass, CoM at the zero pose.
+void RegisterInfoCommand(CLI::App& root, int& exit_code);
+
+// naowalk stand [--duration S] [--urdf FILE] [--out DIR]: hold the standing pose in simulation.
+void RegisterStandCommand(CLI::App& root, int& exit_code);
+
 
 // Parses the command line, runs the chosen subcommand and returns the process exit code.
 // Errors are caught here only, and printed as one line on stderr.

@@ -11,6 +11,8 @@ int Main(int argc, char** argv) {
   root.require_subcommand(1);
   int exit_code = kExitOk;
   // Subcommands register here.
+  RegisterInfoCommand(root, exit_code);
+  RegisterStandCommand(root, exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -44,6 +44,19 @@ std::array<double, kFsrPerFoot> FsrWeights(Foot foot, const Vec2& p_S_cop) {
   return {u * v, u * (1 - v), (1 - u) * v, (1 - u) * (1 - v)};
 }
 
+Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole) {
+  RequireInput(f.sum() > 0.0, "FSR force sum", "> 0", f.sum());
+  Vec3 weighted = Vec3::Zero();
+  for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+    for (int k = 0; k < kFsrPerFoot; ++k) {
+      const Vec2 p = SensorPosition(foot, k);
+      weighted += f[FsrOffset(foot) + k] *
+                  (X_W_sole[static_cast<size_t>(foot)] * Vec3(p.x(), p.y(), 0.0));
+    }
+  }
+  return weighted / f.sum();  // eq. 82
+}
+
 FsrModel::FsrModel(const FsrNoise& noise, std::uint64_t seed) : noise_(noise), rng_(seed) {
   RequireInput(noise.bias_max >= 0.0, "fsr noise bias_max", ">= 0", noise.bias_max);
   RequireInput(noise.sigma >= 0.0, "fsr noise sigma", ">= 0", noise.sigma);

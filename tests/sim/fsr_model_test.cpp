@@ -71,6 +71,22 @@ TEST_CASE("without noise the readings are the distributed contact forces", "[sim
   CHECK(model.Read({0.0, 0.0}, {cop_left, cop_right}).isZero());
 }
 
+TEST_CASE("the FSR CoP of both feet is eq. 82 over the sensors placed by the sole poses", "[sim]") {
+  FsrForces f = FsrForces::Zero();
+  f[0] = 10.0;  // LFsrFL
+  f[7] = 30.0;  // RFsrRR
+  Iso3 X_left = Iso3::Identity();
+  X_left.translation() = Vec3(0.0, 0.05, 0.0);
+  Iso3 X_right = Iso3::Identity();
+  X_right.translation() = Vec3(0.1, -0.05, 0.0);
+  X_right.linear() = Eigen::AngleAxisd(0.3, Vec3::UnitZ()).toRotationMatrix();
+  const Vec3 fl = X_left * Vec3(Sensor(Foot::kLeft, 0).x(), Sensor(Foot::kLeft, 0).y(), 0.0);
+  const Vec3 rr = X_right * Vec3(Sensor(Foot::kRight, 3).x(), Sensor(Foot::kRight, 3).y(), 0.0);
+  const Vec3 cop = FsrCentreOfPressure(f, {X_left, X_right});
+  CHECK(testing::MaxAbsDiff(cop, Vec3(0.25 * fl + 0.75 * rr)) < 1e-15);
+  CHECK_THROWS_AS(FsrCentreOfPressure(FsrForces::Zero(), {X_left, X_right}), InputError);
+}
+
 TEST_CASE("noise: a foot in the air reads a small positive force, reproducibly", "[sim]") {
   const FsrNoise noise{0.3, 0.05};
   FsrModel a(noise, 42);

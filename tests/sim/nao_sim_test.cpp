@@ -64,17 +64,6 @@ std::vector<Vec2> SupportPolygon(const GroundTruth& t) {
   return ConvexHull(corners);
 }
 
-// The CoP of eq. 82 over the 8 FSRs, each placed by its foot's true sole pose.
-Vec2 FsrCop(const FsrForces& f, const GroundTruth& t) {
-  Vec2 weighted = Vec2::Zero();
-  for (int i = 0; i < kFsrCount; ++i) {
-    const Foot foot = i < kFsrPerFoot ? Foot::kLeft : Foot::kRight;
-    const auto& p = kFsrPositionsInSole[static_cast<size_t>(i)];
-    weighted += f[i] * (t.X_W_sole[static_cast<size_t>(foot)] * Vec3(p[0], p[1], 0)).head<2>();
-  }
-  return weighted / f.sum();
-}
-
 NaoSim StandingSim(const SimOptions& options = SimOptions{}) {
   NaoSim sim(options);
   sim.PlaceStanding(StandingLegAngles(sim.Model(), kStandingHeight));
@@ -96,7 +85,7 @@ TEST_CASE("standing 10 s: no fall, no drift, FSRs carry the weight at the contac
     const GroundTruth t = sim.Truth();
     const FsrForces f = sim.ReadFsrs();
     worst_sum = std::max(worst_sum, std::abs(f.sum() / mg - 1.0));
-    worst_cop = std::max(worst_cop, (FsrCop(f, t) - t.p_W_cop.head<2>()).norm());
+    worst_cop = std::max(worst_cop, (FsrCentreOfPressure(f, t.X_W_sole) - t.p_W_cop).head<2>().norm());
     const std::vector<Vec2> support = SupportPolygon(t);
     REQUIRE(t.zmp_valid);
     worst_zmp_margin = std::min(worst_zmp_margin, InsideMargin(support, t.p_W_zmp.head<2>()));

@@ -26,6 +26,10 @@ struct FsrNoise {
 // p_S_cop (sole frame, m) when it lies inside the sensor quadrilateral.
 std::array<double, kFsrPerFoot> FsrWeights(Foot foot, const Vec2& p_S_cop);
 
+// The centre of pressure of the 8 readings f (N) by eq. 82, each sensor placed in W by its foot's
+// sole pose X_W_sole (by Foot); the sum must be > 0. m.
+Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole);
+
 // The 8 readings, N, from each foot's normal force (N, >= 0) and CoP in its sole frame (m).
 class FsrModel {
  public:

@@ -1,0 +1,79 @@
+// naowalk info: what the URDF model holds (links, joints with limits, total mass, CoM at the zero
+// pose).
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/sim/urdf_model.hpp"
+
+namespace naowalk::app {
+
+namespace {
+
+const char* TypeName(const sim::UrdfJoint& joint) {
+  if (joint.mimic_of >= 0) return "mimic";
+  switch (joint.type) {
+    case sim::UrdfJointType::kFixed:
+      return "fixed";
+    case sim::UrdfJointType::kRevolute:
+      return "revolute";
+    case sim::UrdfJointType::kContinuous:
+      return "continuous";
+  }
+  return "?";
+}
+
+void PrintInfo(const std::string& urdf_path) {
+  const sim::UrdfModel model = sim::LoadUrdfModel(urdf_path);
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  int movable = 0;
+  for (const auto& joint : model.joints) movable += joint.IsMovable() ? 1 : 0;
+  std::printf("model %s (%s)\n", model.name.c_str(), model.source.c_str());
+  std::printf("links %zu, joints %zu (%d movable, %d degrees of freedom)\n", model.links.size(),
+              model.joints.size(), movable, model.DegreesOfFreedom());
+  std::printf("total mass %.6f kg\n", model.TotalMass());
+  const std::vector<double> zero(model.joints.size(), 0.0);
+  const Vec3 com = sim::CenterOfMass(model, sim::LinkPoses(model, Iso3::Identity(), zero));
+  std::printf("CoM at the zero pose, in the %s frame: (%.5f, %.5f, %.5f) m\n",
+              model.links[0].name.c_str(), com.x(), com.y(), com.z());
+
+  std::printf("\n%-16s %-10s %-13s %-13s %9s %9s %9s  %s\n", "joint", "type", "parent",
+              "child", "lower deg", "upper deg", "vmax r/s", "effort N m / mimic of");
+  for (const auto& joint : model.joints) {
+    if (!joint.IsMovable()) continue;
+    const std::string& parent = model.links[static_cast<size_t>(joint.parent_link)].name;
+    const std::string& child = model.links[static_cast<size_t>(joint.child_link)].name;
+    char effort[32];
+    std::snprintf(effort, sizeof effort, "%.4g", joint.max_effort);
+    std::string last = effort;
+    if (joint.mimic_of >= 0) last += " / " + model.joints[static_cast<size_t>(joint.mimic_of)].name;
+    std::printf("%-16s %-10s %-13s %-13s %9.2f %9.2f %9.4f  %s\n", joint.name.c_str(),
+                TypeName(joint), parent.c_str(), child.c_str(), joint.lower * kDeg,
+                joint.upper * kDeg, joint.max_velocity, last.c_str());
+  }
+
+  std::printf("\n%-28s %10s  %s\n", "link", "mass kg", "CoM in link frame m");
+  for (const auto& link : model.links) {
+    const Vec3& c = link.inertial.p_link_com;
+    std::printf("%-28s %10.6f  (%.5f, %.5f, %.5f)\n", link.name.c_str(), link.inertial.mass,
+                c.x(), c.y(), c.z());
+  }
+}
+
+}  // namespace
+
+void RegisterInfoCommand(CLI::App& root, int& exit_code) {
+  CLI::App* info = root.add_subcommand("info", "Links, joints with limits, total mass and CoM of the URDF model.");
+  auto urdf = std::make_shared<std::string>("urdf/nao.urdf");
+  info->add_option("--urdf", *urdf, "the robot model")->capture_default_str();
+  info->callback([urdf, &exit_code] {
+    PrintInfo(*urdf);
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace naowalk::app
