@@ -1,0 +1,126 @@
+// Physics step time of the standing NAO (naowalk::sim::NaoSim, 1 ms steps) and the same model in
+// pybullet (tests/bench/sim_bench_pybullet.py), run one after the other: median microseconds per
+// step, real-time factor and their ratio. Not a test: it prints numbers.
+//
+// Usage (from the repository root): build/tests/bench/sim_bench [--steps N] [--iterations N]
+//        [--python PATH] [--no-peer]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "naowalk/sim/nao_sim.hpp"
+#include "naowalk/sim/standing_pose.hpp"
+
+namespace {
+
+using naowalk::Iso3;
+using naowalk::Quat;
+
+struct Settings {
+  int steps = 5000;
+  int warmup = 200;
+  int iterations = naowalk::sim::SimOptions{}.solver_iterations;
+  std::string python = NAOWALK_BUILD_DIR "/venv/bin/python";
+  bool peer = true;
+};
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The standing pose for the peer: torso pose and every movable joint angle, one per line.
+void WritePose(const std::string& path, const naowalk::sim::NaoSim& sim) {
+  std::ofstream out(path);
+  out.precision(17);
+  const Iso3 X = sim.Truth().X_W_torso;
+  const Quat q(X.linear());
+  out << "torso " << X.translation().x() << " " << X.translation().y() << " "
+      << X.translation().z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
+      << "\n";
+  const auto& model = sim.Model();
+  const std::vector<double> angles = sim.JointAngles();
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    if (!model.joints[j].IsMovable()) continue;
+    out << "joint " << model.joints[j].name << " " << angles[j] << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Settings s;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--steps" && i + 1 < argc) {
+      s.steps = std::atoi(argv[++i]);
+    } else if (arg == "--iterations" && i + 1 < argc) {
+      s.iterations = std::atoi(argv[++i]);
+    } else if (arg == "--python" && i + 1 < argc) {
+      s.python = argv[++i];
+    } else if (arg == "--no-peer") {
+      s.peer = false;
+    } else {
+      std::fprintf(stderr, "usage: sim_bench [--steps N] [--iterations N] [--python PATH] [--no-peer]\n");
+      return 2;
+    }
+  }
+  naowalk::sim::SimOptions options;
+  options.urdf_path = NAOWALK_SOURCE_DIR "/urdf/nao.urdf";
+  options.solver_iterations = s.iterations;
+  naowalk::sim::NaoSim sim(options);
+  sim.PlaceStanding(naowalk::sim::StandingLegAngles(sim.Model(), 0.30));
+  const std::string pose_path = NAOWALK_BUILD_DIR "/sim_bench_pose.txt";
+  WritePose(pose_path, sim);
+
+  for (int k = 0; k < s.warmup; ++k) sim.Advance(options.dt);
+  std::vector<double> us(static_cast<size_t>(s.steps));
+  for (int k = 0; k < s.steps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.Advance(options.dt);
+    const auto t1 = std::chrono::steady_clock::now();
+    us[static_cast<size_t>(k)] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  }
+  const double ours = Median(us);
+  std::printf("naowalk NaoSim: standing NAO, %d steps of %.0f ms, %d solver iterations "
+              "(%d joint-row passes)\n",
+              s.steps, options.dt * 1e3, options.solver_iterations, options.joint_row_passes);
+  std::printf("  median %.1f us/step, real-time factor %.1f, fallen %s\n", ours,
+              options.dt * 1e6 / ours, sim.HasFallen() ? "yes" : "no");
+  if (!s.peer) return 0;
+
+  std::ostringstream command;
+  command << s.python << " " << NAOWALK_SOURCE_DIR "/tests/bench/sim_bench_pybullet.py"
+          << " --urdf " << options.urdf_path << " --pose " << pose_path << " --dt " << options.dt
+          << " --iterations " << options.solver_iterations << " --residual "
+          << options.solver_residual << " --friction " << options.friction << " --steps "
+          << s.steps << " --warmup " << s.warmup;
+  std::fflush(stdout);
+  FILE* peer = popen(command.str().c_str(), "r");
+  if (peer == nullptr) {
+    std::printf("pybullet peer: cannot start %s\n", s.python.c_str());
+    return 1;
+  }
+  double theirs = 0.0;
+  char line[512];
+  while (std::fgets(line, sizeof line, peer) != nullptr) {
+    // pybullet also prints its URDF merging steps; keep the peer's own lines.
+    const std::string text = line;
+    if (text.rfind("pybullet ", 0) == 0) std::printf("  %s", line);
+    std::sscanf(line, "median_us %lf", &theirs);
+  }
+  if (pclose(peer) != 0 || theirs <= 0.0) {
+    std::printf("pybullet peer did not run (create it: python3 -m venv build/venv && "
+                "build/venv/bin/pip install pybullet numpy)\n");
+    return 1;
+  }
+  std::printf("pybullet: median %.1f us/step, real-time factor %.1f\n", theirs,
+              options.dt * 1e6 / theirs);
+  std::printf("ratio pybullet / naowalk time per step: %.2f\n", theirs / ours);
+  return 0;
+}
