@@ -67,7 +67,8 @@ void PrintInfo(const std::string& urdf_path) {
 }  // namespace
 
 void RegisterInfoCommand(CLI::App& root, int& exit_code) {
-  CLI::App* info = root.add_subcommand("info", "Links, joints with limits, total mass and CoM of the URDF model.");
+  CLI::App* info = root.add_subcommand(
+      "info", "Links, joints with limits, total mass and CoM of the URDF model.");
   auto urdf = std::make_shared<std::string>("urdf/nao.urdf");
   info->add_option("--urdf", *urdf, "the robot model")->capture_default_str();
   info->callback([urdf, &exit_code] {

@@ -40,7 +40,9 @@ btQuaternion ToBt(const Mat3& R) {
   return btQuaternion(q.x(), q.y(), q.z(), q.w());
 }
 Mat3 ToEigen(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()).toRotationMatrix(); }
-btTransform ToBt(const Iso3& X) { return btTransform(ToBt(Mat3(X.linear())), ToBt(Vec3(X.translation()))); }
+btTransform ToBt(const Iso3& X) {
+  return btTransform(ToBt(Mat3(X.linear())), ToBt(Vec3(X.translation())));
+}
 
 // A rigid body of the multibody: URDF links joined by fixed joints, starting at `anchor`.
 struct Body {
@@ -305,13 +307,15 @@ void BulletWorld::Impl::CollectContacts() {
       const btManifoldPoint& point = manifold->getContactPoint(p);
       if (!(point.m_appliedImpulse > 0.0)) continue;
       // Impulses act on body A along the normal on B and the friction directions.
-      const Vec3 impulse_on_a = ToEigen(point.m_normalWorldOnB) * point.m_appliedImpulse +
-                                ToEigen(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
-                                ToEigen(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2;
+      const Vec3 impulse_on_a =
+          ToEigen(point.m_normalWorldOnB) * point.m_appliedImpulse +
+          ToEigen(point.m_lateralFrictionDir1) * point.m_appliedImpulseLateral1 +
+          ToEigen(point.m_lateralFrictionDir2) * point.m_appliedImpulseLateral2;
       ContactPoint c;
       c.link = link;
       c.p_W = ToEigen(ground_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
-      c.n_W = ground_is_b ? ToEigen(point.m_normalWorldOnB) : Vec3(-ToEigen(point.m_normalWorldOnB));
+      const Vec3 n_on_b = ToEigen(point.m_normalWorldOnB);
+      c.n_W = ground_is_b ? n_on_b : Vec3(-n_on_b);
       c.normal_force = point.m_appliedImpulse / dt;
       c.f_W = (ground_is_b ? impulse_on_a : Vec3(-impulse_on_a)) / dt;
       contacts.push_back(c);

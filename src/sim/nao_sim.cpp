@@ -189,7 +189,9 @@ void NaoSim::PlaceStanding(const LegAngles& q_legs) {
     const int j = model.FindJoint(name);
     if (j >= 0) q[static_cast<size_t>(j)] = angle;
   }
-  for (int i = 0; i < kLegJointCount; ++i) q[static_cast<size_t>(s.leg_joint[static_cast<size_t>(i)])] = q_legs[i];
+  for (int i = 0; i < kLegJointCount; ++i) {
+    q[static_cast<size_t>(s.leg_joint[static_cast<size_t>(i)])] = q_legs[i];
+  }
   // Soles relative to the torso, then the torso rotated so the left sole is level and aligned
   // with the world axes, shifted so the lower sole touches z = 0 and the soles' midpoint is
   // above the origin.

@@ -10,7 +10,8 @@ namespace naowalk::sim {
 LegAngles StandingLegAngles(const UrdfModel& model, double torso_height) {
   RequireFinite("torso_height", torso_height);
   const auto origin_z = [&](std::string_view joint) {
-    return model.joints[static_cast<size_t>(model.JointIndex(joint))].X_parent_joint.translation().z();
+    const UrdfJoint& j = model.joints[static_cast<size_t>(model.JointIndex(joint))];
+    return j.X_parent_joint.translation().z();
   };
   const double hip_offset_z = -origin_z("LHipYawPitch");
   const double thigh = -origin_z("LKneePitch");

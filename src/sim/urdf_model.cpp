@@ -131,7 +131,9 @@ void AddLink(const urdf::ModelInterface& urdf, const urdf::Link& link, int paren
     v.geometry = ToGeometry(*visual->geometry, base_dir, source, link.name);
     v.X_link_geometry = ToIso3(visual->origin);
     urdf::MaterialSharedPtr material = visual->material;
-    if (!material && !visual->material_name.empty()) material = urdf.getMaterial(visual->material_name);
+    if (!material && !visual->material_name.empty()) {
+      material = urdf.getMaterial(visual->material_name);
+    }
     if (material) {
       v.rgba = Vec4(material->color.r, material->color.g, material->color.b, material->color.a);
     }

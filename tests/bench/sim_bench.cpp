@@ -2,7 +2,7 @@
 // pybullet (tests/bench/sim_bench_pybullet.py), run one after the other: median microseconds per
 // step, real-time factor and their ratio. Not a test: it prints numbers.
 //
-// Usage (from the repository root): build/tests/bench/sim_bench [--steps N] [--iterations N]
+// Usage: build/tests/bench/bench_sim [--steps N] [--iterations N]
 //        [--python PATH] [--no-peer]
 #include <algorithm>
 #include <chrono>
@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
     } else if (arg == "--no-peer") {
       s.peer = false;
     } else {
-      std::fprintf(stderr, "usage: sim_bench [--steps N] [--iterations N] [--python PATH] [--no-peer]\n");
+      std::fprintf(stderr,
+                   "usage: bench_sim [--steps N] [--iterations N] [--python PATH] [--no-peer]\n");
       return 2;
     }
   }

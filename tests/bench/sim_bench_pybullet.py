@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""The peer of sim_bench: the same urdf/nao.urdf standing in pybullet (PyPI), same physics step,
+"""The peer of bench_sim: the same urdf/nao.urdf standing in pybullet (PyPI), same physics step,
 solver iterations, residual threshold and friction, every joint under pybullet's position control
 at the URDF effort limits, RHipYawPitch geared to LHipYawPitch. Prints median microseconds per
 pybullet.stepSimulation() as "median_us <value>".
 
-Run by sim_bench (which writes the standing pose); by hand:
+Run by bench_sim (tests/bench/sim_bench.cpp, which writes the standing pose); by hand:
   build/venv/bin/python tests/bench/sim_bench_pybullet.py --urdf urdf/nao.urdf \
       --pose build/sim_bench_pose.txt
 """
@@ -16,7 +16,7 @@ import pybullet as p
 
 
 def read_pose(path):
-    """Torso pose (position, quaternion x y z w) and joint angles by name from sim_bench."""
+    """Torso pose (position, quaternion x y z w) and joint angles by name from bench_sim."""
     torso, joints = None, {}
     with open(path) as f:
         for line in f:

@@ -17,7 +17,8 @@ Iso3 RandomPose(std::mt19937_64& rng) {
   Iso3 X = Iso3::Identity();
   const Vec3 axis(testing::Uniform(rng, -1, 1), testing::Uniform(rng, -1, 1),
                   testing::Uniform(rng, -1, 1));
-  X.linear() = Eigen::AngleAxisd(testing::Uniform(rng, -3, 3), axis.normalized()).toRotationMatrix();
+  X.linear() =
+      Eigen::AngleAxisd(testing::Uniform(rng, -3, 3), axis.normalized()).toRotationMatrix();
   X.translation() = Vec3(testing::Uniform(rng, -1, 1), testing::Uniform(rng, -1, 1),
                          testing::Uniform(rng, 0.5, 2.0));
   return X;

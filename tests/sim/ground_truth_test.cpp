@@ -17,7 +17,7 @@ ContactPoint Point(int link, const Vec3& p, double normal_force) {
   return c;
 }
 
-TEST_CASE("a foot's CoP is the force-weighted mean of its points, also in the sole frame", "[sim]") {
+TEST_CASE("a foot's CoP: force-weighted mean of its points, also in the sole frame", "[sim]") {
   const std::vector<ContactPoint> contacts = {
       Point(3, Vec3(0.1, 0.0, 0.0), 10.0), Point(3, Vec3(0.0, 0.1, 0.0), 30.0),
       Point(5, Vec3(9.0, 9.0, 0.0), 100.0)};  // another link: ignored
@@ -56,7 +56,8 @@ TEST_CASE("the ZMP of a point mass accelerating forward lies behind it (LIPM)", 
 
 TEST_CASE("no ZMP while falling freely", "[sim]") {
   Vec3 zmp(1, 2, 3);
-  CHECK_FALSE(ZmpFromMomentumRate(5.0, 9.81, Vec3(0, 0, 1), Vec3(0, 0, -5.0 * 9.81), Vec3::Zero(), zmp));
+  const Vec3 dP(0, 0, -5.0 * 9.81);
+  CHECK_FALSE(ZmpFromMomentumRate(5.0, 9.81, Vec3(0, 0, 1), dP, Vec3::Zero(), zmp));
   CHECK(zmp == Vec3(1, 2, 3));
 }
 

@@ -60,7 +60,8 @@ TEST_CASE("bad servo inputs are rejected with their names", "[sim]") {
   JointServo servo(kLimits);
   CHECK_THROWS_WITH(servo.SetTarget(0.0, 0.0), Catch::Contains("speed_fraction must be in (0, 1]"));
   CHECK_THROWS_WITH(servo.SetTarget(0.0, 1.5), Catch::Contains("speed_fraction"));
-  CHECK_THROWS_WITH(servo.SetTarget(std::nan(""), 0.5), Catch::Contains("servo target must be finite"));
+  CHECK_THROWS_WITH(servo.SetTarget(std::nan(""), 0.5),
+                    Catch::Contains("servo target must be finite"));
   CHECK_THROWS_AS(JointServo(ServoLimits{0.0, 1.0, 0.0, 1.0}), InputError);
   CHECK_THROWS_AS(JointServo(ServoLimits{1.0, 0.0, 1.0, 1.0}), InputError);
 }

@@ -70,7 +70,8 @@ TEST_CASE("servo: the soft PD settles where its torque balances gravity", "[sim]
   // The servo holds the arm's weight exactly; its sag is the PD's (within 1 %: Bullet's step
   // leaves the damping term a small share of the static torque).
   const double q_arm = world.JointPosition(arm);
-  CHECK(world.JointMotorTorque(arm) == Approx(-GravityTorque(q_arm, options.gravity)).epsilon(1e-6));
+  CHECK(world.JointMotorTorque(arm) ==
+        Approx(-GravityTorque(q_arm, options.gravity)).epsilon(1e-6));
   CHECK(q_arm == Approx(q).epsilon(0.01));
 }
 

@@ -85,7 +85,8 @@ TEST_CASE("standing 10 s: no fall, no drift, FSRs carry the weight at the contac
     const GroundTruth t = sim.Truth();
     const FsrForces f = sim.ReadFsrs();
     worst_sum = std::max(worst_sum, std::abs(f.sum() / mg - 1.0));
-    worst_cop = std::max(worst_cop, (FsrCentreOfPressure(f, t.X_W_sole) - t.p_W_cop).head<2>().norm());
+    const Vec3 fsr_cop = FsrCentreOfPressure(f, t.X_W_sole);
+    worst_cop = std::max(worst_cop, (fsr_cop - t.p_W_cop).head<2>().norm());
     const std::vector<Vec2> support = SupportPolygon(t);
     REQUIRE(t.zmp_valid);
     worst_zmp_margin = std::min(worst_zmp_margin, InsideMargin(support, t.p_W_zmp.head<2>()));
@@ -165,7 +166,8 @@ TEST_CASE("the HipYawPitch pair stays coupled within 1e-4 rad under load", "[sim
   double worst = 0.0, peak_torque = 0.0;
   for (int k = 0; k < 1500; ++k) {
     sim.Advance(sim.Options().dt);
-    worst = std::max(worst, std::abs(sim.JointAngle("LHipYawPitch") - sim.JointAngle("RHipYawPitch")));
+    const double gap = sim.JointAngle("LHipYawPitch") - sim.JointAngle("RHipYawPitch");
+    worst = std::max(worst, std::abs(gap));
     peak_torque = std::max(peak_torque, std::abs(sim.JointTorque("LHipYawPitch")));
   }
   CHECK(peak_torque > 1.0);  // N m: the motor really worked against the stance
@@ -219,7 +221,8 @@ TEST_CASE("encoder quantisation puts measured angles on the 0.1 degree grid", "[
   const double step = 0.1 * std::numbers::pi / 180.0;
   for (int i = 0; i < kLegJointCount; ++i) {
     CHECK(std::abs(q[i] / step - std::round(q[i] / step)) < 1e-9);
-    CHECK(std::abs(q[i] - sim.JointAngle(kLegJointNames[static_cast<size_t>(i)])) <= 0.5 * step + 1e-12);
+    const double exact = sim.JointAngle(kLegJointNames[static_cast<size_t>(i)]);
+    CHECK(std::abs(q[i] - exact) <= 0.5 * step + 1e-12);
   }
 }
 
@@ -234,8 +237,9 @@ TEST_CASE("robot commands are checked", "[sim]") {
   NaoSim sim = StandingSim();
   LegAngles targets = sim.ReferenceLegAngles();
   targets[LegOffset(Foot::kRight) + kHipYawPitch] += 0.1;
-  CHECK_THROWS_WITH(sim.SetLegTargets(targets, 0.5),
-                    Catch::Contains("RHipYawPitch target must be equal to the LHipYawPitch target"));
+  CHECK_THROWS_WITH(
+      sim.SetLegTargets(targets, 0.5),
+      Catch::Contains("RHipYawPitch target must be equal to the LHipYawPitch target"));
   CHECK_THROWS_WITH(sim.SetLegTargets(sim.ReferenceLegAngles(), 0.0),
                     Catch::Contains("speed_fraction must be in (0, 1]"));
   CHECK_THROWS_WITH(sim.Advance(0.0015), Catch::Contains("a whole number of physics steps"));

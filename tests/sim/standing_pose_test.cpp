@@ -10,7 +10,7 @@
 namespace naowalk::sim {
 namespace {
 
-TEST_CASE("the standing pose puts the torso at the height above flat soles under the hips", "[sim]") {
+TEST_CASE("standing pose: torso at the height above flat soles under the hips", "[sim]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   for (double height : {0.26, 0.30, 0.32}) {
     const LegAngles q_legs = StandingLegAngles(model, height);
@@ -34,7 +34,8 @@ TEST_CASE("the standing pose puts the torso at the height above flat soles under
 
 TEST_CASE("an unreachable height is an input error", "[sim]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
-  CHECK_THROWS_WITH(StandingLegAngles(model, 0.40), Catch::Contains("torso_height must be reachable"));
+  CHECK_THROWS_WITH(StandingLegAngles(model, 0.40),
+                    Catch::Contains("torso_height must be reachable"));
   CHECK_THROWS_AS(StandingLegAngles(model, 0.13), InputError);
 }
 

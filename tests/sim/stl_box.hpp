@@ -28,7 +28,9 @@ inline void WriteStlBox(const std::string& path, const Vec3& half) {
     const Vec3 a = corner(t[0]), b = corner(t[1]), c = corner(t[2]);
     const Vec3 n = (b - a).cross(c - a).normalized();
     out << "facet normal " << n.x() << " " << n.y() << " " << n.z() << "\n outer loop\n";
-    for (const Vec3& v : {a, b, c}) out << "  vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    for (const Vec3& v : {a, b, c}) {
+      out << "  vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    }
     out << " endloop\nendfacet\n";
   }
   out << "endsolid box\n";

@@ -78,7 +78,8 @@ TEST_CASE("the zero-pose CoM is the mass-weighted mean of the link CoMs", "[sim]
   // At the zero pose all frames are parallel: CoM = sum m (origin + c) / M.
   Vec3 sum = Vec3::Zero();
   for (size_t l = 0; l < X_T.size(); ++l) {
-    sum += model.links[l].inertial.mass * (X_T[l].translation() + model.links[l].inertial.p_link_com);
+    const UrdfInertial& inertial = model.links[l].inertial;
+    sum += inertial.mass * (X_T[l].translation() + inertial.p_link_com);
   }
   const Vec3 com = CenterOfMass(model, X_T);
   CHECK(MaxAbsDiff(com, Vec3(sum / model.TotalMass())) < 1e-15);

@@ -74,7 +74,8 @@ TEST_CASE("sole, FSR and IMU frames sit where the layout says", "[sim]") {
           0.0);
   }
   for (int i = 0; i < kFsrCount; ++i) {
-    const UrdfLink& link = model.links[static_cast<size_t>(model.LinkIndex(kFsrNames[static_cast<size_t>(i)]))];
+    const int index = model.LinkIndex(kFsrNames[static_cast<size_t>(i)]);
+    const UrdfLink& link = model.links[static_cast<size_t>(index)];
     const UrdfJoint& joint = model.joints[static_cast<size_t>(link.parent_joint)];
     const auto& p = kFsrPositionsInSole[static_cast<size_t>(i)];
     INFO(link.name);
@@ -89,8 +90,8 @@ TEST_CASE("each foot collides as a box spanning the sole outline", "[sim]") {
   const UrdfModel model = LoadUrdfModel(kNaoUrdf);
   const SoleOutline sole;
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
-    const UrdfLink& ankle =
-        model.links[static_cast<size_t>(model.LinkIndex(foot == Foot::kLeft ? "l_ankle" : "r_ankle"))];
+    const int index = model.LinkIndex(foot == Foot::kLeft ? "l_ankle" : "r_ankle");
+    const UrdfLink& ankle = model.links[static_cast<size_t>(index)];
     REQUIRE(ankle.collisions.size() == 1);
     const UrdfCollision& box = ankle.collisions[0];
     REQUIRE(box.geometry.type == UrdfGeometry::Type::kBox);
@@ -170,8 +171,9 @@ TEST_CASE("a mesh file that does not exist is rejected by name", "[sim]") {
       "izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry>"
       "<mesh filename=\"meshes/hand.stl\"/></geometry></collision></link>"
       "<joint name=\"wrist\" type=\"fixed\"><parent link=\"arm\"/><child link=\"hand\"/></joint>";
-  CHECK_THAT(ErrorOf(SmallModel(visual), "/nonexistent"),
-             Catch::Contains("link 'hand' names mesh file 'meshes/hand.stl', which does not exist"));
+  CHECK_THAT(
+      ErrorOf(SmallModel(visual), "/nonexistent"),
+      Catch::Contains("link 'hand' names mesh file 'meshes/hand.stl', which does not exist"));
 }
 
 TEST_CASE("a mimic naming a missing joint is rejected by name", "[sim]") {
