@@ -10,6 +10,9 @@ namespace naowalk::app {
 // The process's exit codes.
 enum ExitCode : int { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2 };
 
+// `naowalk plan`: writes the LIPM trajectory as CSV (plan_command.cpp).
+void RegisterPlanCommand(CLI::App& root, int& exit_code);
+
 // naowalk info [--urdf FILE]: links, joints with limits, total mass, CoM at the zero pose.
 void RegisterInfoCommand(CLI::App& root, int& exit_code);
 

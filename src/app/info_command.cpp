@@ -1,12 +1,17 @@
 // naowalk info: what the URDF model holds (links, joints with limits, total mass, CoM at the zero
-// pose).
+// pose) and how far its leg kinematics is from the DH model's over random leg poses.
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "naowalk/common/nao_layout.hpp"
+#include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "naowalk/sim/urdf_model.hpp"
 
@@ -27,6 +32,49 @@ const char* TypeName(const sim::UrdfJoint& joint) {
   return "?";
 }
 
+// Largest sole position (m) and orientation (rad) difference between the URDF tree kinematics and
+// the DH leg model (kinematics::LegSolePose) over `poses` seeded random leg poses inside the
+// joint limits, both HipYawPitch equal.
+struct DhComparison {
+  double position = 0.0;
+  double angle = 0.0;
+  int poses = 0;
+};
+
+DhComparison CompareWithDh(const sim::UrdfModel& model, int poses) {
+  DhComparison out;
+  out.poses = poses;
+  std::array<int, kLegJointCount> joint{};
+  for (int i = 0; i < kLegJointCount; ++i) {
+    joint[static_cast<size_t>(i)] = model.JointIndex(kLegJointNames[static_cast<size_t>(i)]);
+  }
+  const std::array<int, 2> sole = {model.LinkIndex("l_sole"), model.LinkIndex("r_sole")};
+  const auto& limits = kinematics::LegJointLimits();
+  std::mt19937_64 rng(20261213);
+  std::vector<double> q(model.joints.size(), 0.0);
+  std::vector<Iso3> X_T;
+  for (int k = 0; k < poses; ++k) {
+    LegAngles q_legs;
+    for (int i = 0; i < kLegJointCount; ++i) {
+      q_legs[i] = std::uniform_real_distribution<double>(limits.lower[i], limits.upper[i])(rng);
+    }
+    q_legs[LegOffset(Foot::kRight) + kHipYawPitch] = q_legs[LegOffset(Foot::kLeft) + kHipYawPitch];
+    for (int i = 0; i < kLegJointCount; ++i) {
+      q[static_cast<size_t>(joint[static_cast<size_t>(i)])] = q_legs[i];
+    }
+    sim::LinkPoses(model, Iso3::Identity(), q, X_T);
+    for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+      const kinematics::LegVector q_leg = q_legs.segment<kJointsPerLeg>(LegOffset(foot));
+      const Iso3 X_dh = kinematics::LegSolePose(foot, q_leg);
+      const Iso3& X_urdf = X_T[static_cast<size_t>(sole[static_cast<size_t>(foot)])];
+      out.position = std::max(out.position, (X_dh.translation() - X_urdf.translation()).norm());
+      const Mat3 R = X_dh.linear().transpose() * X_urdf.linear();
+      out.angle = std::max(out.angle, Eigen::AngleAxisd(R).angle());
+    }
+  }
+  return out;
+}
+
 void PrintInfo(const std::string& urdf_path) {
   const sim::UrdfModel model = sim::LoadUrdfModel(urdf_path);
   constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -40,6 +88,9 @@ void PrintInfo(const std::string& urdf_path) {
   const Vec3 com = sim::CenterOfMass(model, sim::LinkPoses(model, Iso3::Identity(), zero));
   std::printf("CoM at the zero pose, in the %s frame: (%.5f, %.5f, %.5f) m\n",
               model.links[0].name.c_str(), com.x(), com.y(), com.z());
+  const DhComparison dh = CompareWithDh(model, 1000);
+  std::printf("URDF vs DH leg model (sole poses, %d random leg poses): max %.3g m, %.3g rad\n",
+              dh.poses, dh.position, dh.angle);
 
   std::printf("\n%-16s %-10s %-13s %-13s %9s %9s %9s  %s\n", "joint", "type", "parent",
               "child", "lower deg", "upper deg", "vmax r/s", "effort N m / mimic of");

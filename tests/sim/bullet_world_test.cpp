@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "stl_box.hpp"
 #include "test_support.hpp"
@@ -45,6 +46,41 @@ TEST_CASE("Bullet's link poses equal the URDF tree kinematics", "[sim]") {
     REQUIRE(MaxAbsDiff(m.p_W_com, CenterOfMass(model, X_tree)) < 1e-12);
   }
   CHECK(worst < 1e-12);
+}
+
+TEST_CASE("Bullet's soles equal the DH model's leg FK: two models of the NAO agree", "[sim]") {
+  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  BulletWorld world(model, WorldOptions{});
+  const std::array<int, 2> sole = {model.LinkIndex("l_sole"), model.LinkIndex("r_sole")};
+  const auto& limits = kinematics::LegJointLimits();
+  auto rng = testing::SeededRng(4);
+  double worst_position = 0.0, worst_angle = 0.0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    // Leg angles inside the joint limits, one HipYawPitch for both legs (one motor); the other
+    // joints random too: they must not matter.
+    LegAngles q_legs;
+    for (int i = 0; i < kLegJointCount; ++i) {
+      q_legs[i] = testing::Uniform(rng, limits.lower[i], limits.upper[i]);
+    }
+    q_legs[LegOffset(Foot::kRight) + kHipYawPitch] = q_legs[LegOffset(Foot::kLeft) + kHipYawPitch];
+    std::vector<double> q(model.joints.size());
+    for (double& x : q) x = testing::Uniform(rng, -1.0, 1.0);
+    for (int i = 0; i < kLegJointCount; ++i) {
+      q[static_cast<size_t>(model.JointIndex(kLegJointNames[static_cast<size_t>(i)]))] = q_legs[i];
+    }
+    world.SetState(Iso3::Identity(), q);  // base (torso) fixed at the world origin
+    for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+      const kinematics::LegVector q_leg = q_legs.segment<kJointsPerLeg>(LegOffset(foot));
+      const Iso3 X_dh = kinematics::LegSolePose(foot, q_leg);
+      const Iso3 X_bullet = world.LinkPose(sole[static_cast<size_t>(foot)]);
+      worst_position =
+          std::max(worst_position, (X_dh.translation() - X_bullet.translation()).norm());
+      const Mat3 R = X_dh.linear().transpose() * X_bullet.linear();
+      worst_angle = std::max(worst_angle, Eigen::AngleAxisd(R).angle());
+    }
+  }
+  CHECK(worst_position < 1e-9);
+  CHECK(worst_angle < 1e-9);
 }
 
 TEST_CASE("in free fall the momentum changes by gravity alone", "[sim]") {

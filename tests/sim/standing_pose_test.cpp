@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "test_support.hpp"
 
@@ -29,6 +30,18 @@ TEST_CASE("standing pose: torso at the height above flat soles under the hips", 
     }
     CHECK(q_legs[kKneePitch] > 0.0);  // knees bent forward
     CHECK(q_legs[kHipPitch] < 0.0);
+  }
+}
+
+TEST_CASE("the DH leg model puts the standing soles at the same place", "[sim]") {
+  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  const LegAngles q = StandingLegAngles(model, 0.30);
+  for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+    const kinematics::LegVector q_leg = q.segment<kJointsPerLeg>(LegOffset(foot));
+    const Iso3 X_torso_sole = kinematics::LegSolePose(foot, q_leg);
+    const double y = foot == Foot::kLeft ? kinematics::kHipOffsetY : -kinematics::kHipOffsetY;
+    CHECK(testing::MaxAbsDiff(X_torso_sole.translation(), Vec3(0, y, -0.30)) < 1e-12);
+    CHECK(testing::MaxAbsDiff(X_torso_sole.linear(), Mat3::Identity()) < 1e-12);
   }
 }
 
