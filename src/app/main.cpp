@@ -12,6 +12,8 @@ int Main(int argc, char** argv) {
   int exit_code = kExitOk;
   // Subcommands register here.
   RegisterPlanCommand(root, exit_code);
+  RegisterInfoCommand(root, exit_code);
+  RegisterStandCommand(root, exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -32,3 +32,13 @@ if(TARGET naowalk_ik AND TARGET naowalk_lipm AND orocos_kdl_FOUND)
   target_include_directories(bench_ik SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
   target_link_libraries(bench_ik PRIVATE naowalk_ik naowalk_lipm ${orocos_kdl_LIBRARIES})
 endif()
+
+# Simulation (issue 4): physics step of the standing NAO, against pybullet
+# (tests/bench/sim_bench_pybullet.py in build/venv).
+if(TARGET naowalk_sim)
+  add_executable(bench_sim sim_bench.cpp)
+  target_compile_options(bench_sim PRIVATE ${NAOWALK_WARNINGS})
+  target_compile_definitions(bench_sim PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                              NAOWALK_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  target_link_libraries(bench_sim PRIVATE naowalk_sim)
+endif()
