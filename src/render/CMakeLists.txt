@@ -1,4 +1,5 @@
-# Off-screen rendering (OSMesa, legacy OpenGL), PNG (libpng), meshes (assimp), video (ffmpeg).
+# Off-screen rendering (OSMesa, legacy OpenGL), PNG (libpng), meshes (assimp), video (ffmpeg);
+# robots from the sim module's URDF model.
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(assimp REQUIRED IMPORTED_TARGET assimp)
@@ -13,7 +14,10 @@ naowalk_module(render
     offscreen_renderer.cpp
     png_writer.cpp
     render_options.cpp
+    robot_scene.cpp
     scene_validation.cpp
     triangle_mesh.cpp
     video_writer.cpp
-  DEPS naowalk_common PkgConfig::osmesa PkgConfig::libpng PkgConfig::assimp)
+    walk_frame.cpp
+    walk_video.cpp
+  DEPS naowalk_common naowalk_sim PkgConfig::osmesa PkgConfig::libpng PkgConfig::assimp)

@@ -9,7 +9,12 @@ naowalk_module_test(render
     offscreen_renderer_test.cpp
     png_writer_test.cpp
     render_options_test.cpp
+    robot_scene_test.cpp
     scene_validation_test.cpp
     triangle_mesh_test.cpp
     video_writer_test.cpp
+    walk_frame_test.cpp
+    walk_video_test.cpp
   DEPS naowalk_render)
+# The NAO model of the source tree for the robot scenes.
+target_compile_definitions(test_render PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
