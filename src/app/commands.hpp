@@ -13,6 +13,9 @@ enum ExitCode : int { kExitOk = 0, kExitFailed = 1, kExitBadInput = 2 };
 // `naowalk plan`: writes the LIPM trajectory as CSV (plan_command.cpp).
 void RegisterPlanCommand(CLI::App& root, int& exit_code);
 
+// `naowalk render`: re-renders a walk from its LCM log to an MP4 and/or PNG frames
+// (render_command.cpp).
+void RegisterRenderCommand(CLI::App& root, int& exit_code);
 
 // Parses the command line, runs the chosen subcommand and returns the process exit code.
 // Errors are caught here only, and printed as one line on stderr.

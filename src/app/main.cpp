@@ -12,6 +12,7 @@ int Main(int argc, char** argv) {
   int exit_code = kExitOk;
   // Subcommands register here.
   RegisterPlanCommand(root, exit_code);
+  RegisterRenderCommand(root, exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::Success& e) {

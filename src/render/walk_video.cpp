@@ -50,7 +50,8 @@ WalkVideo::~WalkVideo() = default;
 int WalkVideo::FramesDue(double t) const {
   const double t_first = t_first_.value_or(t);
   const double frames_until = (t - t_first + options_.stream_period) * options_.fps;
-  const int total = static_cast<int>(std::ceil(frames_until - kFrameTolerance));
+  // Output frame 0 (at t_first) always falls in the first offered frame's hold.
+  const int total = std::max(1, static_cast<int>(std::ceil(frames_until - kFrameTolerance)));
   return std::max(0, total - frames_written_);
 }
 

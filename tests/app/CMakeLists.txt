@@ -2,3 +2,11 @@
 add_test(NAME test_app_plan
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.sh $<TARGET_FILE:naowalk>)
 set_tests_properties(test_app_plan PROPERTIES LABELS "app")
+
+# `naowalk render` end to end (Catch2 running the built executable on synthetic LCM logs).
+naowalk_module_test(app SOURCES render_command_test.cpp
+                    DEPS naowalk_lcm_io naowalk_render naowalk_sim)
+target_include_directories(test_app PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
+target_compile_definitions(test_app PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
+                                            NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_app naowalk)

@@ -15,10 +15,12 @@ if(TARGET naowalk_stability)
   target_link_libraries(bench_stability PRIVATE naowalk_stability)
 endif()
 
-# Rendering (issue 7): frames per second of a humanoid scene and ffmpeg encode time.
+# Rendering (issue 7): frames per second of a humanoid scene and of the NAO URDF walk frame,
+# ffmpeg encode time, WalkVideo recording the default walk's length.
 if(TARGET naowalk_render)
   add_executable(bench_render render_bench.cpp)
   target_compile_options(bench_render PRIVATE ${NAOWALK_WARNINGS})
   target_include_directories(bench_render PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
   target_link_libraries(bench_render PRIVATE naowalk_render)
+  target_compile_definitions(bench_render PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

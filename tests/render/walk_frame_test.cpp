@@ -182,8 +182,8 @@ TEST_CASE("Walk-frame overlays are drawn where they project", "[render]") {
   const Iso3 X_W_S = PlanarPose(0.3, 0.05, 0.4);
   const TestFrame test = MakeFrame(X_W_S);
   naowalk::render::WalkFrameStyle style;
-  style.cop_radius = 0.012;
-  style.cop_gt_radius = 0.02;
+  style.cop_radius = 0.014;
+  style.cop_gt_radius = 0.024;
   naowalk::render::RenderOptions options;  // 640 x 480
   naowalk::render::OffscreenRenderer renderer(options);
   naowalk::render::CameraRig rig;

@@ -46,8 +46,8 @@ struct WalkFrame {
 // How a walk frame is drawn.
 struct WalkFrameStyle {
   SoleOutline sole;             // the footprint rectangle around each planned sole frame
-  double cop_radius = 0.010;    // m, disc of the measured CoP
-  double cop_gt_radius = 0.016; // m, ring of the ground-truth CoP: its inner edge (0.7 radius)
+  double cop_radius = 0.012;    // m, disc of the measured CoP
+  double cop_gt_radius = 0.020; // m, ring of the ground-truth CoP: its inner edge (0.7 radius)
                                 // lies outside the disc, so both show when the CoPs coincide
 };
 
