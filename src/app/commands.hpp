@@ -19,6 +19,9 @@ void RegisterInfoCommand(CLI::App& root, int& exit_code);
 // naowalk stand [--duration S] [--urdf FILE] [--out DIR]: hold the standing pose in simulation.
 void RegisterStandCommand(CLI::App& root, int& exit_code);
 
+// `naowalk render`: re-renders a walk from its LCM log to an MP4 and/or PNG frames
+// (render_command.cpp).
+void RegisterRenderCommand(CLI::App& root, int& exit_code);
 
 // Parses the command line, runs the chosen subcommand and returns the process exit code.
 // Errors are caught here only, and printed as one line on stderr.

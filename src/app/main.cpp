@@ -14,6 +14,7 @@ int Main(int argc, char** argv) {
   RegisterPlanCommand(root, exit_code);
   RegisterInfoCommand(root, exit_code);
   RegisterStandCommand(root, exit_code);
+  RegisterRenderCommand(root, exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::Success& e) {
