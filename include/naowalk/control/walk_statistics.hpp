@@ -1,0 +1,42 @@
+#pragma once
+// Running statistics of a walk, cycle by cycle, for its summary (issue 6: margins, IK effort,
+// controller time, tracking error per joint, paper §4.5).
+
+#include <array>
+#include <vector>
+
+#include "naowalk/common/nao_layout.hpp"
+
+namespace naowalk::control {
+
+struct WalkStatistics {
+  int cycles = 0;
+  int measured_cycles = 0;          // cycles with a valid measured margin
+  int positive_margin_cycles = 0;   // of those, margin > 0
+  double margin_min_m = 0.0;        // measured (FSR) margin, m
+  double margin_sum_m = 0.0;
+  int truth_cycles = 0;             // cycles with a valid ground-truth margin
+  double margin_gt_min_m = 0.0;     // ground truth: contact CoP to the soles' outline, m
+  double margin_gt_sum_m = 0.0;
+  int ik_failures = 0;
+  long ik_iterations_sum = 0;
+  std::vector<double> cycle_us;     // one entry per cycle (reserved up front)
+  LegAngles tracking_sq_sum = LegAngles::Zero();  // sum of (reference - measured)^2, rad^2
+
+  // Reserves room for `expected_cycles` so Add does not allocate in the 50 Hz loop.
+  explicit WalkStatistics(int expected_cycles);
+
+  // One cycle: margins (valid flags say whether each exists), IK effort, time, tracking.
+  void Add(bool margin_valid, double margin_m, bool truth_valid, double margin_gt_m,
+           bool ik_ok, int ik_iterations, double cycle_us_value, const LegAngles& q_reference,
+           const LegAngles& q_measured);
+
+  double MarginMean() const;           // m; 0 without measured cycles
+  double MarginGroundTruthMean() const;
+  double PositiveMarginFraction() const;  // of measured cycles
+  double IkIterationsMean() const;
+  double CycleUsQuantile(double q) const;  // q in [0, 1]; nearest-rank
+  LegAngles TrackingRms() const;           // rad per joint
+};
+
+}  // namespace naowalk::control

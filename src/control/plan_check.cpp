@@ -1,0 +1,63 @@
+#include "naowalk/control/plan_check.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "naowalk/common/error.hpp"
+#include "naowalk/control/pose_targets.hpp"
+
+namespace naowalk::control {
+
+namespace {
+
+// Knees bent, feet flat: a guess from which IK reaches the standing pose at any usable zc.
+LegAngles BentKneeGuess() {
+  LegAngles q = LegAngles::Zero();
+  for (Foot foot : {Foot::kLeft, Foot::kRight}) {
+    const int o = LegOffset(foot);
+    q[o + kHipPitch] = -0.45;
+    q[o + kKneePitch] = 0.9;
+    q[o + kAnklePitch] = -0.45;
+  }
+  return q;
+}
+
+}  // namespace
+
+PlanCheck CheckPlan(const lipm::WalkPlan& plan, const ControllerOptions& options) {
+  ik::IkOptions ik_options = options.ik;
+  ik_options.respect_joint_limits = true;
+  ik::FootToFootIk ik;
+  PlanCheck check;
+  LegAngles q = BentKneeGuess();
+  const int cycles = static_cast<int>(std::floor(plan.Duration() / options.cycle_s + 1e-9));
+  for (int k = 0; k <= cycles; ++k) {
+    const double t = k * options.cycle_s;
+    const lipm::WalkSample sample = plan.Sample(t);
+    const kinematics::FootToFootPoses desired = DesiredPoses(sample);
+    const ik::IkResult result = ik.Solve(sample.support, desired.X_S_torso, desired.X_S_swing, q,
+                                         ik::IkMethod::kLevenbergMarquardt, ik_options);
+    if (result.status != ik::IkStatus::kConverged) {
+      check.first_unreachable_t = t;
+      check.status = result.status;
+      check.residual = result.residual;
+      return check;
+    }
+    q = result.q;
+    if (k == 0) check.q_start = q;
+  }
+  check.reachable = true;
+  return check;
+}
+
+void RequireReachable(const PlanCheck& check, const lipm::WalkParams& params) {
+  if (check.reachable) return;
+  std::ostringstream message;
+  message << "trajectory unreachable within the joint limits at t = " << check.first_unreachable_t
+          << " s (IK " << ik::ToString(check.status) << ", residual " << check.residual
+          << "); zc = " << params.zc << " m, zm = " << params.zm << " m, sx = " << params.sx
+          << " m, sy = " << params.sy << " m: lower zc or shorten the step";
+  throw InputError(message.str());
+}
+
+}  // namespace naowalk::control

@@ -1,0 +1,69 @@
+#include "naowalk/control/walk_controller.hpp"
+
+#include <chrono>
+
+#include "naowalk/control/pose_targets.hpp"
+
+namespace naowalk::control {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MicrosecondsBetween(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double, std::micro>(to - from).count();
+}
+
+}  // namespace
+
+WalkController::WalkController(const lipm::WalkPlan& plan, const ControllerOptions& options,
+                               const LegAngles& q_start)
+    : plan_(plan), options_(options), last_good_(q_start) {
+  Validate(options_);
+}
+
+const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
+  CycleRecord& r = record_;
+  const Clock::time_point start = Clock::now();
+
+  // §3.1: the current reference angles are the initial guess.
+  r.q_warm = robot.ReferenceLegAngles();
+  r.q_measured = robot.MeasuredLegAngles();
+
+  r.sample = plan_.Sample(t);
+  r.desired = DesiredPoses(r.sample);
+  const Clock::time_point planned = Clock::now();
+
+  r.ik = ik_.Solve(r.sample.support, r.desired.X_S_torso, r.desired.X_S_swing, r.q_warm,
+                   options_.ik_method, options_.ik);
+  r.ik_ok = r.ik.status == ik::IkStatus::kConverged;
+  if (r.ik_ok) {
+    last_good_ = r.ik.q;
+  } else {
+    ++r.ik_failures;  // keep the last good targets
+  }
+  r.q_command = last_good_;
+  robot.SetLegTargets(r.q_command, options_.speed_fraction);
+  const Clock::time_point solved = Clock::now();
+
+  r.measured_fk = kinematics::FootToFootFk(r.sample.support, r.q_measured);
+  r.measured = options_.measure;
+  if (r.measured) {
+    // Algorithms 4 and 5: the moving foot's sensors placed by forward kinematics (§4.3).
+    const Iso3 X_S_swing = options_.angles == AngleSource::kReference
+                               ? kinematics::FootToFootFk(r.sample.support, r.q_warm).X_S_swing
+                               : r.measured_fk.X_S_swing;
+    r.fsr = robot.ReadFsrs();
+    r.stability = stability::Measure(stability::SensorPositions(r.sample.support, X_S_swing), r.fsr,
+                                     options_.stability);
+  }
+  const Clock::time_point end = Clock::now();
+
+  if (options_.time_cycles) {
+    r.timing = {MicrosecondsBetween(start, planned), MicrosecondsBetween(planned, solved),
+                MicrosecondsBetween(solved, end), MicrosecondsBetween(start, end)};
+  }
+  return r;
+}
+
+}  // namespace naowalk::control
