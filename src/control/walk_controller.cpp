@@ -54,8 +54,8 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
                                ? kinematics::FootToFootFk(r.sample.support, r.q_warm).X_S_swing
                                : r.measured_fk.X_S_swing;
     r.fsr = robot.ReadFsrs();
-    r.stability = stability::Measure(stability::SensorPositions(r.sample.support, X_S_swing), r.fsr,
-                                     options_.stability);
+    r.sensor_positions_S = stability::SensorPositions(r.sample.support, X_S_swing);
+    r.stability = stability::Measure(r.sensor_positions_S, r.fsr, options_.stability);
   }
   const Clock::time_point end = Clock::now();
 

@@ -3,6 +3,8 @@
 // joint angles, samples the LIPM trajectory, solves IK with those angles as the initial guess and
 // sends the solution as the new joint targets; then it measures the stability margin (§4.2).
 
+#include <array>
+
 #include "naowalk/control/controller_options.hpp"
 #include "naowalk/control/robot.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
@@ -30,6 +32,7 @@ struct CycleRecord {
   kinematics::FootToFootPoses measured_fk;    // FK of q_measured: torso and swing as measured
   bool measured = false;                      // stability below was computed this cycle
   FsrForces fsr = FsrForces::Zero();          // N
+  std::array<Vec3, kFsrCount> sensor_positions_S{};  // sensors placed by FK (Algorithm 4), m
   stability::StabilityResult stability{};     // CoP, AoS, margin (support-sole frame)
   CycleTiming timing;
   int ik_failures = 0;                        // failed solves so far in this walk

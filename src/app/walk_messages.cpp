@@ -1,0 +1,163 @@
+#include "walk_messages.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace naowalk::app {
+
+namespace {
+
+const char* MethodName(ik::IkMethod method) {
+  switch (method) {
+    case ik::IkMethod::kNewtonRaphson: return "nr";
+    case ik::IkMethod::kLevenbergMarquardt: return "lm";
+    case ik::IkMethod::kGradientDescent: return "gd";
+  }
+  return "lm";
+}
+
+template <std::size_t N>
+void Copy(const Vec3& v, double (&out)[N]) {
+  static_assert(N == 3);
+  out[0] = v.x();
+  out[1] = v.y();
+  out[2] = v.z();
+}
+
+void CopyQuaternion(const Mat3& R, double (&out)[4]) {
+  Quat q(R);
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // one sign for plotting: w >= 0
+  out[0] = q.w();
+  out[1] = q.x();
+  out[2] = q.y();
+  out[3] = q.z();
+}
+
+void CopyPose(const Iso3& X, double (&p)[3], double (&q)[4]) {
+  Copy(Vec3(X.translation()), p);
+  CopyQuaternion(X.linear(), q);
+}
+
+std::int8_t StepKind(int step, int steps) {
+  if (step <= 0) return naowalk::walk_state_t::STEP_INITIAL;
+  if (step >= steps - 1) return naowalk::walk_state_t::STEP_FINAL;
+  return naowalk::walk_state_t::STEP_NORMAL;
+}
+
+std::int8_t StabilityStatus(const stability::StabilityResult& result) {
+  if (result.status == stability::MarginStatus::kNoForce) return naowalk::stability_t::STATUS_NO_CONTACT;
+  return result.margin_m > 0.0 ? naowalk::stability_t::STATUS_STABLE
+                               : naowalk::stability_t::STATUS_UNSTABLE;
+}
+
+}  // namespace
+
+std::int64_t ToUtime(double t_s) { return std::llround(t_s * 1e6); }
+
+void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params_t& msg) {
+  msg.utime = utime;
+  msg.sx = run.walk.sx;
+  msg.sy = run.walk.sy;
+  msg.ts = run.walk.ts;
+  msg.td = run.walk.td;
+  msg.zc = run.walk.zc;
+  msg.zm = run.walk.zm;
+  msg.y_off = run.walk.y_off;
+  msg.g = run.walk.g;
+  msg.steps = run.walk.steps;
+  msg.control_period = run.controller.cycle_s;
+  msg.dt = run.dt;
+  msg.ik_method = MethodName(run.controller.ik_method);
+  msg.ik_joint_limits = run.controller.ik.respect_joint_limits;
+  msg.speed_fraction = run.controller.speed_fraction;
+  msg.measure = run.controller.measure;
+  msg.z_eps = run.controller.stability.z_eps;
+  msg.angles_source =
+      run.controller.angles == control::AngleSource::kReference ? "reference" : "sensor";
+  msg.fsr_filter = run.controller.stability.filter_off_ground;
+  msg.fsr_noise = run.fsr_noise_N;
+  msg.seed = run.seed;
+  msg.urdf = run.urdf;
+  msg.version = NAOWALK_VERSION;
+}
+
+void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
+               const CycleTruth& truth, std::int64_t utime, naowalk::walk_state_t& msg) {
+  const lipm::WalkSample& sample = record.sample;
+  msg.utime = utime;
+  msg.step = sample.step;
+  msg.step_kind = StepKind(sample.step, plan.StepCount());
+  msg.phase = sample.phase == lipm::Phase::kSingleSupport ? naowalk::walk_state_t::PHASE_SINGLE_SUPPORT
+                                                          : naowalk::walk_state_t::PHASE_DOUBLE_SUPPORT;
+  msg.t_step = sample.t - plan.StepStart(sample.step);
+  msg.support_foot = static_cast<std::int8_t>(sample.support);
+  msg.num_joints = kLegJointCount;
+  msg.joint_names.resize(kLegJointCount);
+  msg.q_reference.resize(kLegJointCount);
+  msg.q_commanded.resize(kLegJointCount);
+  msg.q_measured.resize(kLegJointCount);
+  for (int i = 0; i < kLegJointCount; ++i) {
+    if (msg.joint_names[i].empty()) msg.joint_names[i] = kLegJointNames[i];
+    msg.q_reference[i] = record.q_warm[i];
+    msg.q_commanded[i] = record.q_command[i];
+    msg.q_measured[i] = record.q_measured[i];
+  }
+  CopyPose(record.desired.X_S_torso, msg.p_S_torso_ref, msg.q_S_torso_ref);
+  CopyPose(record.measured_fk.X_S_torso, msg.p_S_torso, msg.q_S_torso);
+  CopyPose(record.desired.X_S_swing, msg.p_S_swing_ref, msg.q_S_swing_ref);
+  CopyPose(record.measured_fk.X_S_swing, msg.p_S_swing, msg.q_S_swing);
+  CopyPose(truth.X_W_torso, msg.p_W_torso, msg.q_W_torso);
+  msg.ik_failures = record.ik_failures;
+}
+
+void FillStability(const control::CycleRecord& record, const CycleTruth& truth,
+                   std::int64_t utime, naowalk::stability_t& msg) {
+  const stability::StabilityResult& s = record.stability;
+  msg.utime = utime;
+  msg.support_foot = static_cast<std::int8_t>(record.sample.support);
+  msg.cop_gt_S[0] = truth.cop_S.x();
+  msg.cop_gt_S[1] = truth.cop_S.y();
+  msg.zmp_S[0] = truth.zmp_S.x();
+  msg.zmp_S[1] = truth.zmp_S.y();
+  msg.margin_gt = truth.margin_m;
+  if (!record.measured) {
+    msg.status = naowalk::stability_t::STATUS_NOT_MEASURED;
+    std::fill(std::begin(msg.fsr), std::end(msg.fsr), 0.0);
+    std::fill(std::begin(msg.fsr_on_ground), std::end(msg.fsr_on_ground), 0);
+    for (auto& p : msg.fsr_S) std::fill(std::begin(p), std::end(p), 0.0);
+    msg.cop_S[0] = msg.cop_S[1] = 0.0;
+    msg.num_aos_points = 0;
+    msg.aos_S.clear();
+    msg.margin = 0.0;
+    return;
+  }
+  msg.status = StabilityStatus(s);
+  for (int i = 0; i < kFsrCount; ++i) {
+    msg.fsr[i] = record.fsr[i];
+    msg.fsr_on_ground[i] = s.on_ground[i] ? 1 : 0;
+    Copy(record.sensor_positions_S[i], msg.fsr_S[i]);
+  }
+  const bool has_cop = s.status != stability::MarginStatus::kNoForce;
+  msg.cop_S[0] = has_cop ? s.cop_S.x() : 0.0;
+  msg.cop_S[1] = has_cop ? s.cop_S.y() : 0.0;
+  msg.num_aos_points = s.hull_size;
+  msg.aos_S.resize(static_cast<std::size_t>(s.hull_size));
+  for (int i = 0; i < s.hull_size; ++i) msg.aos_S[i] = {s.hull_S[i].x(), s.hull_S[i].y()};
+  msg.margin = std::isfinite(s.margin_m) ? s.margin_m : 0.0;
+}
+
+void FillTiming(const control::CycleRecord& record, ik::IkMethod method, std::int64_t utime,
+                naowalk::controller_timing_t& msg) {
+  msg.utime = utime;
+  msg.cycle_us = record.timing.cycle_us;
+  msg.lipm_us = record.timing.lipm_us;
+  msg.ik_us = record.timing.ik_us;
+  msg.measure_us = record.timing.measure_us;
+  msg.ik_method = MethodName(method);
+  msg.ik_converged = record.ik_ok;
+  msg.ik_status = ik::ToString(record.ik.status);
+  msg.ik_iterations = record.ik.iterations;
+  msg.ik_residual = record.ik.residual;
+}
+
+}  // namespace naowalk::app
