@@ -7,15 +7,6 @@ namespace naowalk::app {
 
 namespace {
 
-const char* MethodName(ik::IkMethod method) {
-  switch (method) {
-    case ik::IkMethod::kNewtonRaphson: return "nr";
-    case ik::IkMethod::kLevenbergMarquardt: return "lm";
-    case ik::IkMethod::kGradientDescent: return "gd";
-  }
-  return "lm";
-}
-
 template <std::size_t N>
 void Copy(const Vec3& v, double (&out)[N]) {
   static_assert(N == 3);
@@ -67,7 +58,7 @@ void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params
   msg.steps = run.walk.steps;
   msg.control_period = run.controller.cycle_s;
   msg.dt = run.dt;
-  msg.ik_method = MethodName(run.controller.ik_method);
+  msg.ik_method = ik::ToString(run.controller.ik_method);
   msg.ik_joint_limits = run.controller.ik.respect_joint_limits;
   msg.speed_fraction = run.controller.speed_fraction;
   msg.measure = run.controller.measure;
@@ -153,7 +144,7 @@ void FillTiming(const control::CycleRecord& record, ik::IkMethod method, std::in
   msg.lipm_us = record.timing.lipm_us;
   msg.ik_us = record.timing.ik_us;
   msg.measure_us = record.timing.measure_us;
-  msg.ik_method = MethodName(method);
+  msg.ik_method = ik::ToString(method);
   msg.ik_converged = record.ik_ok;
   msg.ik_status = ik::ToString(record.ik.status);
   msg.ik_iterations = record.ik.iterations;

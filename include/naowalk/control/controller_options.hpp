@@ -2,6 +2,8 @@
 // Settings of the 50 Hz walk controller (paper §3.1, §4.3).
 
 #include "naowalk/ik/foot_to_foot_ik.hpp"
+#include "naowalk/ik/ik_method.hpp"
+#include "naowalk/stability/sensor_positions.hpp"
 #include "naowalk/stability/stability_margin.hpp"
 
 namespace naowalk::control {
