@@ -4,6 +4,13 @@
 
 namespace naowalk::control {
 
+ik::IkOptions WalkIkOptions() {
+  ik::IkOptions options;
+  options.respect_joint_limits = true;
+  options.weights.swing_orientation = 0.05;
+  return options;
+}
+
 void Validate(const ControllerOptions& options) {
   RequireFinite("speed_fraction", options.speed_fraction);
   RequireInput(options.speed_fraction > 0.0 && options.speed_fraction <= 1.0, "speed_fraction",

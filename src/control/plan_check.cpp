@@ -26,7 +26,7 @@ LegAngles BentKneeGuess() {
 
 PlanCheck CheckPlan(const lipm::WalkPlan& plan, const ControllerOptions& options) {
   ik::IkOptions ik_options = options.ik;
-  ik_options.respect_joint_limits = true;
+  ik_options.respect_joint_limits = true;  // what the robot can do, whatever the walk's option
   ik::FootToFootIk ik;
   PlanCheck check;
   LegAngles q = BentKneeGuess();
@@ -37,10 +37,13 @@ PlanCheck CheckPlan(const lipm::WalkPlan& plan, const ControllerOptions& options
     const kinematics::FootToFootPoses desired = DesiredPoses(sample);
     const ik::IkResult result = ik.Solve(sample.support, desired.X_S_torso, desired.X_S_swing, q,
                                          ik::IkMethod::kLevenbergMarquardt, ik_options);
-    if (result.status != ik::IkStatus::kConverged) {
+    const PoseErrors errors =
+        ComputePoseErrors(desired, kinematics::FootToFootFk(sample.support, result.q));
+    if (result.status != ik::IkStatus::kConverged && !Within(errors, options.accept)) {
       check.first_unreachable_t = t;
       check.status = result.status;
       check.residual = result.residual;
+      check.errors = errors;
       return check;
     }
     q = result.q;
@@ -54,8 +57,9 @@ void RequireReachable(const PlanCheck& check, const lipm::WalkParams& params) {
   if (check.reachable) return;
   std::ostringstream message;
   message << "trajectory unreachable within the joint limits at t = " << check.first_unreachable_t
-          << " s (IK " << ik::ToString(check.status) << ", residual " << check.residual
-          << "); zc = " << params.zc << " m, zm = " << params.zm << " m, sx = " << params.sx
+          << " s (IK " << ik::ToString(check.status) << ": torso "
+          << 1e3 * check.errors.torso_position_m << " mm, swing foot "
+          << 1e3 * check.errors.swing_position_m << " mm from the target); zc = " << params.zc << " m, zm = " << params.zm << " m, sx = " << params.sx
           << " m, sy = " << params.sy << " m: lower zc or shorten the step";
   throw InputError(message.str());
 }

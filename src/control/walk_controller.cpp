@@ -36,7 +36,8 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
 
   r.ik = ik_.Solve(r.sample.support, r.desired.X_S_torso, r.desired.X_S_swing, r.q_warm,
                    options_.ik_method, options_.ik);
-  r.ik_ok = r.ik.status == ik::IkStatus::kConverged;
+  r.ik_errors = ComputePoseErrors(r.desired, kinematics::FootToFootFk(r.sample.support, r.ik.q));
+  r.ik_ok = r.ik.status == ik::IkStatus::kConverged || Within(r.ik_errors, options_.accept);
   if (r.ik_ok) {
     last_good_ = r.ik.q;
   } else {

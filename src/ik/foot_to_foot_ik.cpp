@@ -23,6 +23,14 @@ JointBox<kVars> FootToFootLimits(Foot support) {
   return box;
 }
 
+// The 14 row weights of eq. 62's stacked residual from the four block weights.
+Eigen::Matrix<double, 14, 1> RowWeights(const TaskWeights& w) {
+  Eigen::Matrix<double, 14, 1> rows;
+  rows << Vec3::Constant(w.torso_position), Vec4::Constant(w.torso_orientation),
+      Vec3::Constant(w.swing_position), Vec4::Constant(w.swing_orientation);
+  return rows;
+}
+
 }  // namespace
 
 FootToFootIk::FootToFootIk()
@@ -40,6 +48,7 @@ IkResult FootToFootIk::Solve(Foot support, const Iso3& X_S_torso_target,
   Problem& problem = problems_[s];
   problem.SetTarget(kinematics::kTorsoEndEffector, X_S_torso_target);
   problem.SetTarget(kinematics::kSwingSoleEndEffector, X_S_swing_target);
+  problem.SetRowWeights(RowWeights(options.weights));
   kinematics::FootToFootVector x = kinematics::ToFootToFootVector(support, q_warm);
   const SolverOutcome outcome = ik::Solve(problem, x, method, options, limits_[s]);
   return {outcome.status, outcome.iterations, outcome.residual,

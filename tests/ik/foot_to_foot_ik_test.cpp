@@ -290,3 +290,40 @@ TEST_CASE("FootToFootIk::Solve rejects non-finite inputs and non-rotations", "[i
   REQUIRE_THROWS_AS(ik.Solve(Foot::kLeft, Iso3::Identity(), Iso3::Identity(), q_bad, lm, options),
                     naowalk::InputError);
 }
+
+TEST_CASE("Task weights: a low swing-orientation weight keeps positions exact where limits bind",
+          "[ik]") {
+  // A limit-blocked sample of the default walk (mid single support of the first step): the swing
+  // AnkleRoll limit makes the level swing foot unreachable.
+  const naowalk::lipm::WalkPlan plan{naowalk::lipm::WalkParams{}};
+  const naowalk::lipm::WalkSample w = plan.Sample(0.75);
+  nk::FootToFootPoses target;
+  target.X_S_torso = Iso3(Eigen::Translation3d(w.p_S_torso));
+  target.X_S_swing = Iso3(Eigen::Translation3d(w.p_S_swing));
+  LegAngles q0 = LegAngles::Zero();
+  for (const int offset : {0, 6}) {
+    q0(offset + naowalk::kHipPitch) = -0.4;
+    q0(offset + naowalk::kKneePitch) = 0.8;
+    q0(offset + naowalk::kAnklePitch) = -0.4;
+  }
+  ni::FootToFootIk ik;
+  const auto lm = ni::IkMethod::kLevenbergMarquardt;
+  const ni::IkOptions even;
+  ni::IkOptions tilt;
+  tilt.weights.swing_orientation = 0.05;
+  const ni::IkResult even_result = ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, even);
+  const ni::IkResult tilt_result = ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, tilt);
+  REQUIRE(even_result.status == ni::IkStatus::kLocalMinimum);  // blocked by a limit
+  REQUIRE(WithinLimits(tilt_result.q));
+  const auto [even_position, even_rotation] = PoseErrors(w.support, even_result.q, target);
+  const auto [tilt_position, tilt_rotation] = PoseErrors(w.support, tilt_result.q, target);
+  CHECK(even_position > 1e-3);            // equal weights give up millimetres of position
+  CHECK(tilt_position < even_position / 5.0);
+  CHECK(tilt_rotation > even_rotation);   // ... and the lifted foot tilts instead
+  CHECK(tilt_rotation < 0.21);
+
+  ni::IkOptions bad;
+  bad.weights.torso_position = 0.0;
+  REQUIRE_THROWS_WITH(ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, bad),
+                      Catch::Contains("IK row weights must be finite and > 0"));
+}

@@ -12,11 +12,13 @@ struct PlanCheck {
   double first_unreachable_t = 0.0;  // s, valid when !reachable
   ik::IkStatus status = ik::IkStatus::kConverged;  // the failing solve's status
   double residual = 0.0;             // the failing solve's residual
+  PoseErrors errors;                 // the failing solve's pose errors
   LegAngles q_start = LegAngles::Zero();  // IK solution at t = 0: pose B, the standing pose
 };
 
 // Solves IK (Levenberg-Marquardt with joint limits, warm-started from the previous sample, as the
-// controller will) at every controller cycle of the plan, from a bent-knee guess at t = 0.
+// controller will) at every controller cycle of the plan, from a bent-knee guess at t = 0; a
+// sample is reachable when the solution is within options.accept of p_d.
 PlanCheck CheckPlan(const lipm::WalkPlan& plan, const ControllerOptions& options);
 
 // Throws InputError naming the first unreachable time and the plan's heights when !check.reachable.

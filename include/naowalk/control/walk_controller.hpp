@@ -28,7 +28,8 @@ struct CycleRecord {
   LegAngles q_command = LegAngles::Zero();    // targets sent (last good ones on IK failure), rad
   LegAngles q_measured = LegAngles::Zero();   // encoder angles at the start of the cycle, rad
   ik::IkResult ik{};                          // this cycle's solve
-  bool ik_ok = false;                         // the solve converged and its targets were sent
+  PoseErrors ik_errors;                       // FK of the solution vs p_d
+  bool ik_ok = false;                         // solution within ControllerOptions::accept: sent
   kinematics::FootToFootPoses measured_fk;    // FK of q_measured: torso and swing as measured
   bool measured = false;                      // stability below was computed this cycle
   FsrForces fsr = FsrForces::Zero();          // N

@@ -42,7 +42,15 @@ class ChainIkProblem {
     target_[static_cast<std::size_t>(k)] = kinematics::ToPoseVector(X_base_target);
   }
 
-  // Moves to x; e = p(x) - p_d; returns |e|.
+  // Scales each residual row (and its Jacobian row): the solve then minimises |W (p(x) - p_d)|.
+  // All ones (the paper's unweighted problem) until set; every weight must be > 0.
+  void SetRowWeights(const Residual& weights) {
+    RequireInput((weights.array() > 0.0).all() && weights.allFinite(), "IK row weights",
+                 "finite and > 0", weights.minCoeff());
+    weights_ = weights;
+  }
+
+  // Moves to x; e = W (p(x) - p_d); returns |e|.
   double Evaluate(const Vars& x, Residual& e) {
     kinematics::ForwardKinematics(*chain_, x, data_);
     for (int k = 0; k < kEffectors; ++k) {
@@ -54,22 +62,25 @@ class ChainIkProblem {
       e.template segment<3>(7 * k) = X.translation() - target_[kk].template head<3>();
       e.template segment<4>(7 * k + 3) = r_[kk] - r_target;
     }
+    e.array() *= weights_.array();
     return e.norm();
   }
 
-  // de/dx at the x of the last Evaluate.
+  // de/dx at the x of the last Evaluate (weighted rows).
   void ComputeJacobian(Jacobian& J) const {
     for (int k = 0; k < kEffectors; ++k) {
       kinematics::PoseJacobian(*chain_, data_, k, r_[static_cast<std::size_t>(k)],
                                J.template middleRows<7>(7 * k));
     }
+    J = weights_.asDiagonal() * J;
   }
 
  private:
   const kinematics::Chain* chain_;
   kinematics::ChainData data_;
   std::array<kinematics::PoseVector, kEffectors> target_;
-  std::array<Vec4, kEffectors> r_;  // r(x) of the last Evaluate, sign-aligned with the target
+  std::array<Vec4, kEffectors> r_;
+  Residual weights_ = Residual::Ones();  // r(x) of the last Evaluate, sign-aligned with the target
 };
 
 }  // namespace naowalk::ik

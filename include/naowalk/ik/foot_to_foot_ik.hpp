@@ -16,8 +16,8 @@
 namespace naowalk::ik {
 
 // A solve's outcome. q holds both HipYawPitch entries equal; with joint limits on (LM) it lies
-// inside kinematics::LegJointLimits(). residual is the final |p(q) - p_d| (eq. 62 stacked
-// 14-vector: m and quaternion units).
+// inside kinematics::LegJointLimits(). residual is the final |W (p(q) - p_d)| (eq. 62 stacked
+// 14-vector: m and quaternion units; W = IkOptions::weights, all 1 by default).
 struct IkResult {
   IkStatus status = IkStatus::kMaxIterations;
   int iterations = 0;

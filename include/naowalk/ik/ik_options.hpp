@@ -46,6 +46,18 @@ struct GradientDescentOptions {
   double step_tolerance = 1e-14;  // local minimum when |dq| < step_tolerance (rad)
 };
 
+// Weights of the foot-to-foot residual's four blocks (eq. 62: torso position, torso quaternion,
+// swing-sole position, swing-sole quaternion). The paper weighs all rows 1. When the joint
+// limits make p_d unreachable, the solve trades the blocks off by these weights: the walk gives
+// the swing foot's orientation a low weight, so its positions stay exact and the lifted foot
+// tilts a little instead (the swing AnkleRoll limit binds at the default walk).
+struct TaskWeights {
+  double torso_position = 1.0;
+  double torso_orientation = 1.0;
+  double swing_position = 1.0;
+  double swing_orientation = 1.0;
+};
+
 // Options of every method; Solve reads the ones of the chosen method.
 struct IkOptions {
   NewtonRaphsonOptions newton_raphson;
@@ -54,6 +66,7 @@ struct IkOptions {
   // Levenberg-Marquardt only (beyond the paper, its §5 limitation): keep every angle inside
   // LegJointLimits(); the start is clamped into the limits and the result never leaves them.
   bool respect_joint_limits = true;
+  TaskWeights weights;  // foot-to-foot problems only
 };
 
 }  // namespace naowalk::ik
