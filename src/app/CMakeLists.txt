@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 file(GLOB NAOWALK_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(naowalk ${NAOWALK_APP_SOURCES})
 target_compile_options(naowalk PRIVATE ${NAOWALK_WARNINGS})
-target_link_libraries(naowalk PRIVATE naowalk_common naowalk_lipm naowalk_kinematics naowalk_lcm_io
+target_link_libraries(naowalk PRIVATE naowalk_common naowalk_lipm naowalk_kinematics naowalk_control naowalk_lcm_io
                                       naowalk_sim naowalk_render CLI11::CLI11)
+target_compile_definitions(naowalk PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
 set_target_properties(naowalk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
