@@ -23,6 +23,9 @@ void RegisterStandCommand(CLI::App& root, int& exit_code);
 // (render_command.cpp).
 void RegisterRenderCommand(CLI::App& root, int& exit_code);
 
+// `naowalk walk`: the simulated walk, the main job (walk_command.cpp).
+void RegisterWalkCommand(CLI::App& root, int& exit_code);
+
 // Parses the command line, runs the chosen subcommand and returns the process exit code.
 // Errors are caught here only, and printed as one line on stderr.
 int Main(int argc, char** argv);

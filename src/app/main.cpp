@@ -12,6 +12,7 @@ int Main(int argc, char** argv) {
   int exit_code = kExitOk;
   // Subcommands register here.
   RegisterPlanCommand(root, exit_code);
+  RegisterWalkCommand(root, exit_code);
   RegisterInfoCommand(root, exit_code);
   RegisterStandCommand(root, exit_code);
   RegisterRenderCommand(root, exit_code);

@@ -20,6 +20,7 @@ struct CycleTruth {
   bool cop_valid = false;             // any contact force at all
   Vec2 cop_S = Vec2::Zero();          // contact CoP of both feet, m
   Vec2 zmp_S = Vec2::Zero();          // ZMP from the contact wrench, m
+  bool margin_valid = false;          // a support polygon of >= 3 corners and a CoP exist
   double margin_m = 0.0;              // contact CoP to the edge of the soles in contact, m
 };
 

@@ -20,15 +20,18 @@ void JointServo::Reset(double angle) {
   RequireFinite("servo angle", angle);
   setpoint_ = std::clamp(angle, limits_.lower, limits_.upper);
   target_ = setpoint_;
+  rate_ = 0.0;
   velocity_ = 0.0;
 }
 
-void JointServo::SetTarget(double angle, double speed_fraction) {
+void JointServo::SetTarget(double angle, double speed_fraction, double spread_s) {
   RequireFinite("servo target", angle);
   RequireInput(speed_fraction > 0.0 && speed_fraction <= 1.0, "speed_fraction", "in (0, 1]",
                speed_fraction);
+  RequireInput(spread_s >= 0.0, "servo spread time", ">= 0 s", spread_s);
   target_ = std::clamp(angle, limits_.lower, limits_.upper);
-  fraction_ = speed_fraction;
+  rate_ = speed_fraction * limits_.max_velocity;
+  if (spread_s > 0.0) rate_ = std::min(rate_, std::abs(target_ - setpoint_) / spread_s);
 }
 
 void JointServo::SetStiffness(double stiffness) {
@@ -38,7 +41,7 @@ void JointServo::SetStiffness(double stiffness) {
 
 void JointServo::Advance(double dt) {
   RequireInput(dt > 0.0, "servo dt", "> 0", dt);
-  const double max_step = fraction_ * limits_.max_velocity * dt;
+  const double max_step = rate_ * dt;
   const double step = std::clamp(target_ - setpoint_, -max_step, max_step);
   setpoint_ += step;
   velocity_ = step / dt;

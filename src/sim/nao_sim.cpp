@@ -134,6 +134,8 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
                options.servo_full_torque_error);
   RequireInput(options.servo_damping_time >= 0.0, "servo_damping_time", ">= 0",
                options.servo_damping_time);
+  RequireInput(options.leg_target_spread_s >= 0.0, "leg_target_spread_s", ">= 0 s",
+               options.leg_target_spread_s);
   const UrdfModel loaded = LoadUrdfModel(options.urdf_path);
   impl_ = std::make_unique<Impl>(loaded, options);
   Impl& s = *impl_;
@@ -275,7 +277,7 @@ void NaoSim::SetLegTargets(const LegAngles& targets, double speed_fraction) {
     const int joint = s.leg_joint[static_cast<size_t>(i)];
     if (s.model.joints[static_cast<size_t>(joint)].mimic_of >= 0) continue;
     s.servos[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(joint)])].SetTarget(
-        targets[i], speed_fraction);
+        targets[i], speed_fraction, options_.leg_target_spread_s);
   }
 }
 

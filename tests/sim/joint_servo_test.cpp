@@ -38,6 +38,26 @@ TEST_CASE("a new target mid-way turns the ramp around", "[sim]") {
   CHECK(servo.SetpointVelocity() == Approx(-2.0));
 }
 
+TEST_CASE("a spread target is reached evenly over the spread time, never above the speed cap",
+          "[sim]") {
+  JointServo servo(kLimits);
+  servo.Reset(0.0);
+  servo.SetTarget(0.02, 1.0, 0.02);  // 1 rad/s evenly, below the 4 rad/s cap
+  for (int k = 1; k <= 20; ++k) {
+    servo.Advance(1e-3);
+    REQUIRE(servo.Setpoint() == Approx(k * 1e-3).epsilon(1e-9));
+  }
+  CHECK(servo.Setpoint() == Approx(0.02).epsilon(1e-12));
+  servo.Advance(1e-3);
+  CHECK(servo.SetpointVelocity() == 0.0);
+  // A far target: the spread would ask 50 rad/s, the cap (fraction 0.5 x 4 rad/s) holds.
+  servo.SetTarget(1.02, 0.5, 0.02);
+  servo.Advance(1e-3);
+  CHECK(servo.SetpointVelocity() == Approx(2.0));
+  REQUIRE_THROWS_WITH(servo.SetTarget(0.0, 0.5, -1.0),
+                      Catch::Contains("servo spread time must be >= 0 s"));
+}
+
 TEST_CASE("targets and resets are clamped to the joint limits", "[sim]") {
   JointServo servo(kLimits);
   servo.Reset(5.0);

@@ -25,8 +25,10 @@ class JointServo {
   // Holds the joint where it is: setpoint = target = angle (clamped to the limits), rad.
   void Reset(double angle);
   // New target (clamped to the limits, rad) reached at speed_fraction x max_velocity;
-  // speed_fraction must be in (0, 1].
-  void SetTarget(double angle, double speed_fraction);
+  // speed_fraction must be in (0, 1]. With spread_s > 0 the setpoint moves there evenly over
+  // spread_s (never faster than that speed): the NAO's joint boards interpolate a command over
+  // the control period instead of jumping at full speed and waiting (DESIGN.md §5).
+  void SetTarget(double angle, double speed_fraction, double spread_s = 0.0);
   // Stiffness in [0, 1]; 0 leaves the joint free, 1 allows the full effort.
   void SetStiffness(double stiffness);
   // Moves the setpoint toward the target by at most speed_fraction x max_velocity x dt (s > 0).
@@ -43,7 +45,7 @@ class JointServo {
   ServoLimits limits_;
   double setpoint_ = 0.0;
   double target_ = 0.0;
-  double fraction_ = 1.0;
+  double rate_ = 0.0;  // rad/s, the setpoint's speed toward the target
   double velocity_ = 0.0;
   double stiffness_ = 1.0;
 };

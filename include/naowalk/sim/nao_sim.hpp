@@ -34,6 +34,9 @@ struct SimOptions {
   // the full effort at that tracking error; damping D = K x servo_damping_time.
   double servo_full_torque_error = 0.005;  // rad
   double servo_damping_time = 0.01;        // s
+  // Leg targets (SetLegTargets) are reached evenly over this time, like the NAO's joint boards
+  // interpolating a command over the 20 ms control period; 0: at full fraction speed at once.
+  double leg_target_spread_s = 0.02;
 };
 
 // A link's world pose, for drawing.

@@ -1,0 +1,167 @@
+// `naowalk walk`: the main job. The simulated NAO walks the LIPM plan with the 50 Hz open-loop
+// controller of paper §3.1; state, stability and timing go to an LCM log (and live LCM when
+// asked), the summary to stdout and <out>/summary.json. Exit 0 walked, 1 fell, 2 bad input,
+// 130 interrupted.
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "naowalk/common/error.hpp"
+#include "naowalk/ik/ik_method.hpp"
+#include "naowalk/render/camera.hpp"
+#include "walk_params_options.hpp"
+#include "walk_run.hpp"
+
+namespace naowalk::app {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+
+extern "C" void OnSigint(int) { g_stop = 1; }
+
+// Every flag's value, as parsed (strings for the choices).
+struct WalkFlags {
+  RunSettings run;
+  sim::SimOptions sim;
+  WalkOutputs outputs;
+  std::string out_dir = "out";
+  std::string ik = "lm";
+  bool measure = true;
+  std::string angles = "reference";
+  std::string fsr_filter = "on";
+  std::string timing = "wall";
+  bool quiet = false;
+  std::string video;
+  std::string frames;
+  std::string camera = "three-quarter";
+  int width = 640;
+  int height = 480;
+  double fps = 25.0;
+};
+
+// Choice strings -> settings; InputError names the flag and what it accepts.
+void Resolve(WalkFlags& f) {
+  control::ControllerOptions& c = f.run.controller;
+  c.ik_method = ik::ParseIkMethod(f.ik);
+  c.measure = f.measure;
+  if (f.angles != "reference" && f.angles != "sensor") {
+    throw InputError("--angles must be reference or sensor, got '" + f.angles + "'");
+  }
+  c.angles = f.angles == "reference" ? control::AngleSource::kReference : control::AngleSource::kSensor;
+  if (f.fsr_filter != "on" && f.fsr_filter != "off") {
+    throw InputError("--fsr-filter must be on or off, got '" + f.fsr_filter + "'");
+  }
+  c.stability.filter_off_ground = f.fsr_filter == "on";
+  if (f.timing != "wall" && f.timing != "off") {
+    throw InputError("--timing must be wall or off, got '" + f.timing + "'");
+  }
+  c.time_cycles = f.timing == "wall";
+  RequireFinite("--fsr-noise", f.run.fsr_noise_N);
+  RequireInput(f.run.fsr_noise_N >= 0.0 && f.run.fsr_noise_N <= 5.0, "--fsr-noise", "in [0, 5] N",
+               f.run.fsr_noise_N);
+  f.sim.fsr_noise.sigma = f.run.fsr_noise_N;
+  f.sim.fsr_noise.bias_max = f.run.fsr_noise_N;
+  RequireFinite("--dt", f.sim.dt);
+  RequireInput(f.sim.dt >= 1e-4 && f.sim.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s", f.sim.dt);
+  const double steps_per_cycle = c.cycle_s / f.sim.dt;
+  RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
+               "a divisor of the 0.02 s control period", f.sim.dt);
+  f.run.dt = f.sim.dt;
+  f.sim.seed = static_cast<std::uint64_t>(f.run.seed);
+  f.run.urdf = f.sim.urdf_path;
+  f.outputs.progress = !f.quiet && isatty(STDERR_FILENO);
+  if (!f.video.empty() || !f.frames.empty()) {
+    render::WalkVideoOptions v;
+    v.video_path = f.video;
+    v.frames_dir = f.frames;
+    v.camera.mode = render::ParseCameraMode(f.camera);
+    v.width = f.width;
+    v.height = f.height;
+    v.fps = f.fps;
+    v.stream_period = c.cycle_s;
+    f.outputs.video = v;
+  }
+}
+
+int RunWalkCommand(WalkFlags& flags) {
+  Resolve(flags);
+  g_stop = 0;
+  auto previous = std::signal(SIGINT, OnSigint);
+  WalkSummary summary;
+  try {
+    summary = RunWalk(flags.run, flags.sim, flags.outputs, g_stop);
+  } catch (...) {
+    std::signal(SIGINT, previous);
+    throw;
+  }
+  std::signal(SIGINT, previous);
+  WriteSummaryJson(summary, flags.out_dir + "/summary.json");
+  if (!flags.quiet) std::cout << SummaryText(summary) << std::flush;
+  if (summary.interrupted) return 130;
+  return summary.fell ? kExitFailed : kExitOk;
+}
+
+}  // namespace
+
+void RegisterWalkCommand(CLI::App& root, int& exit_code) {
+  CLI::App* cmd = root.add_subcommand(
+      "walk",
+      "Simulate the walk: the NAO (Bullet) starts standing (pose B), the 50 Hz open-loop "
+      "controller of paper §3.1 walks the LIPM plan through inverse kinematics, and the robot "
+      "ends standing. Writes an LCM log and <out>/summary.json. Exit 0 walked, 1 fell, 2 bad "
+      "input, 130 interrupted.");
+  auto f = std::make_shared<WalkFlags>();
+  cmd->set_config("--config", "", "Read flags from a TOML file (keys as the long flags); flags "
+                                  "given on the command line win");
+  AddWalkParamsOptions(*cmd, f->run.walk);
+  cmd->add_option("--ik", f->ik, "IK method: lm (Levenberg-Marquardt), nr (Newton-Raphson), gd "
+                                 "(gradient descent)")
+      ->capture_default_str();
+  cmd->add_option("--speed-fraction", f->run.controller.speed_fraction,
+                  "Fraction of each joint's maximum speed for the targets, in (0, 1]")
+      ->capture_default_str();
+  cmd->add_flag("--measure,!--no-measure", f->measure,
+                "Measure CoP, area of support and margin every cycle (default on)");
+  cmd->add_option("--z-eps", f->run.controller.stability.z_eps,
+                  "A moving-foot sensor is on the ground below this height [m]")
+      ->capture_default_str();
+  cmd->add_option("--angles", f->angles,
+                  "Angles that place the moving foot's sensors: reference or sensor")
+      ->capture_default_str();
+  cmd->add_option("--fsr-filter", f->fsr_filter,
+                  "on: sensors not on the ground get zero weight in the CoP (paper Fig. 10)")
+      ->capture_default_str();
+  cmd->add_option("--fsr-noise", f->run.fsr_noise_N,
+                  "FSR noise: standard deviation and largest bias per sensor [N]")
+      ->capture_default_str();
+  cmd->add_option("--dt", f->sim.dt, "Physics time step [s]")->capture_default_str();
+  cmd->add_option("--seed", f->run.seed, "Seed of every random generator")->capture_default_str();
+  cmd->add_option("--urdf", f->sim.urdf_path, "Robot model")->capture_default_str();
+  cmd->add_option("--log", f->outputs.log_path, "LCM event log to write (simulated time stamps)")
+      ->capture_default_str();
+  cmd->add_option("--lcm-url", f->outputs.lcm_url,
+                  "Also publish live, e.g. udpm://239.255.76.67:7667?ttl=0");
+  cmd->add_flag("--realtime", f->outputs.realtime, "Pace the simulation to the wall clock");
+  cmd->add_option("--out", f->out_dir, "Folder of summary.json")->capture_default_str();
+  cmd->add_option("--timing", f->timing,
+                  "wall: log each cycle's wall-clock cost; off: log zeros (byte-identical logs)")
+      ->capture_default_str();
+  cmd->add_flag("--quiet", f->quiet, "No progress line and no summary on stdout");
+  cmd->add_option("--video", f->video, "Also render an MP4 of the walk (ffmpeg)");
+  cmd->add_option("--frames", f->frames, "Also write PNG frames into this folder");
+  cmd->add_option("--camera", f->camera, "side, front, top or three-quarter")
+      ->capture_default_str();
+  cmd->add_option("--width", f->width, "Video width [px]")->capture_default_str();
+  cmd->add_option("--height", f->height, "Video height [px]")->capture_default_str();
+  cmd->add_option("--fps", f->fps, "Video frames per simulated second")->capture_default_str();
+  cmd->callback([f, &exit_code] { exit_code = RunWalkCommand(*f); });
+}
+
+}  // namespace naowalk::app

@@ -1,0 +1,33 @@
+#pragma once
+// One simulated walk (issue 6): the NAO stands in pose B, the 50 Hz controller walks the plan,
+// every cycle goes out over LCM (log file, and live when asked) and optionally into a video;
+// the walk ends after the plan (then holds pose B), at a fall, or at SIGINT.
+
+#include <csignal>
+#include <optional>
+#include <string>
+
+#include "naowalk/render/walk_video.hpp"
+#include "naowalk/sim/nao_sim.hpp"
+#include "walk_messages.hpp"
+#include "walk_summary.hpp"
+
+namespace naowalk::app {
+
+struct WalkOutputs {
+  std::string log_path = "out/walk.lcmlog";  // LCM event log, simulated-time stamps
+  std::string lcm_url;                       // also publish live here when not empty
+  bool realtime = false;                     // pace the simulation to the wall clock
+  bool progress = false;                     // a progress line on stderr
+  std::optional<render::WalkVideoOptions> video;  // MP4 and/or PNG frames
+};
+
+// Time the robot stands in pose B before the walk and after it (not logged), s.
+inline constexpr double kHoldS = 0.5;
+
+// Runs the walk. Throws InputError for an unreachable plan or bad settings before anything is
+// simulated. stop is polled once per cycle (set by a SIGINT handler).
+WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
+                    const WalkOutputs& outputs, const volatile std::sig_atomic_t& stop);
+
+}  // namespace naowalk::app

@@ -1,0 +1,82 @@
+#include "walk_summary.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "naowalk/common/error.hpp"
+
+namespace naowalk::app {
+
+std::string SummaryJson(const WalkSummary& s) {
+  std::ostringstream out;
+  out << std::setprecision(9) << "{\n";
+  const auto number = [&out](const char* key, double value) {
+    out << "  \"" << key << "\": " << value << ",\n";
+  };
+  out << "  \"steps_planned\": " << s.steps_planned << ",\n";
+  out << "  \"steps_completed\": " << s.steps_completed << ",\n";
+  out << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n";
+  number("fall_time_s", s.fall_time_s);
+  out << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
+  number("duration_s", s.duration_s);
+  number("distance_m", s.distance_m);
+  number("distance_planned_m", s.distance_planned_m);
+  number("margin_min_m", s.margin_min_m);
+  number("margin_mean_m", s.margin_mean_m);
+  number("margin_positive_fraction", s.margin_positive_fraction);
+  number("margin_gt_min_m", s.margin_gt_min_m);
+  number("margin_gt_mean_m", s.margin_gt_mean_m);
+  number("cop_error_mean_m", s.cop_error_mean_m);
+  number("cop_error_double_support_mean_m", s.cop_error_double_support_mean_m);
+  out << "  \"ik_failures\": " << s.ik_failures << ",\n";
+  number("ik_iterations_mean", s.ik_iterations_mean);
+  number("cycle_us_median", s.cycle_us_median);
+  number("cycle_us_p99", s.cycle_us_p99);
+  out << "  \"tracking_rms_rad\": {";
+  for (int i = 0; i < kLegJointCount; ++i) {
+    out << (i ? ", " : "") << "\"" << kLegJointNames[i] << "\": " << s.tracking_rms_rad[i];
+  }
+  out << "},\n";
+  number("real_time_factor", s.real_time_factor);
+  out << "  \"cycles\": " << s.cycles << "\n}\n";
+  return out.str();
+}
+
+std::string SummaryText(const WalkSummary& s) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  if (s.fell) {
+    out << "FELL at t = " << s.fall_time_s << " s after " << s.steps_completed << " of "
+        << s.steps_planned << " steps\n";
+  } else if (s.interrupted) {
+    out << "interrupted at t = " << s.duration_s << " s after " << s.steps_completed << " of "
+        << s.steps_planned << " steps\n";
+  } else {
+    out << "walked " << s.steps_completed << " of " << s.steps_planned << " steps in "
+        << s.duration_s << " s\n";
+  }
+  out << "distance " << 1e3 * s.distance_m << " mm of " << 1e3 * s.distance_planned_m
+      << " mm planned\n";
+  out << "margin (FSR) min " << 1e3 * s.margin_min_m << " mm, mean " << 1e3 * s.margin_mean_m
+      << " mm, > 0 for " << 100.0 * s.margin_positive_fraction << " % of cycles\n";
+  out << "margin (ground truth) min " << 1e3 * s.margin_gt_min_m << " mm, mean "
+      << 1e3 * s.margin_gt_mean_m << " mm; FSR CoP error mean " << 1e3 * s.cop_error_mean_m
+      << " mm\n";
+  out << "IK failures " << s.ik_failures << ", iterations mean " << s.ik_iterations_mean
+      << "; cycle median " << s.cycle_us_median << " us, p99 " << s.cycle_us_p99 << " us\n";
+  out << "real time factor " << s.real_time_factor << "\n";
+  return out.str();
+}
+
+void WriteSummaryJson(const WalkSummary& summary, const std::string& path) {
+  const std::filesystem::path file(path);
+  std::error_code ignored;
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ignored);
+  std::ofstream out(path);
+  out << SummaryJson(summary);
+  if (!out) throw InputError("cannot write the summary '" + path + "'");
+}
+
+}  // namespace naowalk::app
