@@ -1,0 +1,200 @@
+// End-to-end checks of `naowalk walk` (the built executable, NAOWALK_EXE): the simulated walk,
+// its LCM log, its summary, its determinism and its errors (issue 6). Tag [walk].
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "naowalk/controller_timing_t.hpp"
+#include "naowalk/lcm_io/channels.hpp"
+#include "naowalk/lcm_io/log_reader.hpp"
+#include "naowalk/stability_t.hpp"
+#include "naowalk/walk_params_t.hpp"
+#include "naowalk/walk_state_t.hpp"
+#include "render_test_support.hpp"
+
+namespace {
+
+using naowalk::testing::TempDir;
+
+struct Run {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs naowalk with args (from the source folder, where urdf/ is), capturing stdout and stderr.
+Run Naowalk(const TempDir& dir, const std::string& args) {
+  const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
+  const std::string command = "cd '" + std::string(NAOWALK_SOURCE_DIR) + "' && '" +
+                              std::string(NAOWALK_EXE) + "' " + args + " >'" + out + "' 2>'" +
+                              err + "'";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(out), ReadText(err)};
+}
+
+// A number of summary.json by key.
+double JsonNumber(const std::string& json, const std::string& key) {
+  const std::regex pattern("\"" + key + "\": ([-+0-9.eE]+|true|false)");
+  std::smatch match;
+  REQUIRE(std::regex_search(json, match, pattern));
+  if (match[1] == "true") return 1.0;
+  if (match[1] == "false") return 0.0;
+  return std::stod(match[1]);
+}
+
+std::string WalkArgs(const TempDir& dir, const std::string& extra) {
+  return "walk --quiet --out '" + dir.path().string() + "' --log '" + dir.File("walk.lcmlog") +
+         "' " + extra;
+}
+
+}  // namespace
+
+TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50 Hz log",
+          "[walk]") {
+  TempDir dir("walk-default");
+  const Run run = Naowalk(dir, WalkArgs(dir, ""));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  INFO(summary);
+  CHECK(JsonNumber(summary, "steps_planned") == 8);
+  CHECK(JsonNumber(summary, "steps_completed") == 8);
+  CHECK(JsonNumber(summary, "fell") == 0);
+  CHECK(JsonNumber(summary, "distance_m") >= 0.8 * JsonNumber(summary, "distance_planned_m"));
+  CHECK(JsonNumber(summary, "margin_positive_fraction") >= 0.95);
+  CHECK(JsonNumber(summary, "ik_failures") == 0);
+  CHECK(JsonNumber(summary, "margin_gt_min_m") > -0.005);
+
+  // The log: every channel at 50 Hz over the walk, stamped with simulated time.
+  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
+      log, naowalk::lcm_io::kParamsChannel);
+  REQUIRE(params.size() == 1);
+  const double duration = 2 * params[0].ts + (params[0].steps - 2) * (params[0].ts + params[0].td);
+  const auto states =
+      naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
+  const auto stability = naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(
+      log, naowalk::lcm_io::kStabilityChannel);
+  const auto timing = naowalk::lcm_io::DecodeChannel<naowalk::controller_timing_t>(
+      log, naowalk::lcm_io::kTimingChannel);
+  for (const std::size_t count : {states.size(), stability.size(), timing.size()}) {
+    CHECK(std::abs(static_cast<double>(count) - duration * 50.0) <= 1.0);
+  }
+  REQUIRE(states.size() == stability.size());
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    REQUIRE(states[i].utime - states[i - 1].utime == 20000);
+  }
+  // Measured (FSR) vs ground-truth (contact) CoP in double support: < 5 mm on average.
+  double error_sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].phase != naowalk::walk_state_t::PHASE_DOUBLE_SUPPORT) continue;
+    if (stability[i].status == naowalk::stability_t::STATUS_NO_CONTACT) continue;
+    error_sum += std::hypot(stability[i].cop_S[0] - stability[i].cop_gt_S[0],
+                            stability[i].cop_S[1] - stability[i].cop_gt_S[1]);
+    ++count;
+  }
+  REQUIRE(count > 100);
+  CHECK(error_sum / count < 0.005);
+  // The summary on stdout is silenced by --quiet.
+  CHECK(run.out.empty());
+}
+
+TEST_CASE("Newton-Raphson and gradient descent walks run to the end or report their failures",
+          "[walk]") {
+  for (const std::string method : {"nr", "gd"}) {
+    TempDir dir("walk-" + method);
+    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --ik " + method));
+    INFO(method << ": " << run.err);
+    REQUIRE((run.exit_code == 0 || run.exit_code == 1));  // walked or fell: never a crash
+    const std::string summary = ReadText(dir.File("summary.json"));
+    CHECK(JsonNumber(summary, "cycles") > 0);
+    CHECK(JsonNumber(summary, "ik_failures") >= 0);
+    const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+    const auto timing = naowalk::lcm_io::DecodeChannel<naowalk::controller_timing_t>(
+        log, naowalk::lcm_io::kTimingChannel);
+    REQUIRE_FALSE(timing.empty());
+    CHECK(timing.front().ik_method == method);
+  }
+}
+
+TEST_CASE("Same flags and seed give a byte-identical log", "[walk]") {
+  TempDir a("walk-same-a"), b("walk-same-b");
+  const std::string flags = "--steps 3 --timing off --fsr-noise 0.2 --seed 7";
+  REQUIRE(Naowalk(a, WalkArgs(a, flags)).exit_code == 0);
+  REQUIRE(Naowalk(b, WalkArgs(b, flags)).exit_code == 0);
+  const std::string log_a = ReadText(a.File("walk.lcmlog"));
+  REQUIRE(log_a.size() > 10000);
+  CHECK(log_a == ReadText(b.File("walk.lcmlog")));
+  // Another seed draws other FSR noise: the logs differ.
+  TempDir c("walk-same-c");
+  REQUIRE(Naowalk(c, WalkArgs(c, "--steps 3 --timing off --fsr-noise 0.2 --seed 8")).exit_code == 0);
+  CHECK(log_a != ReadText(c.File("walk.lcmlog")));
+}
+
+TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
+  TempDir dir("walk-bad");
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"--zc 0.34", "unreachable"},
+      {"--ts -1", "ts must be"},
+      {"--no-such-flag", "--no-such-flag"},
+      {"--urdf /nonexistent/nao.urdf", "/nonexistent/nao.urdf"},
+      {"--speed-fraction 2", "speed_fraction must be in (0, 1]"},
+      {"--angles sideways", "--angles must be reference or sensor"},
+  };
+  for (const Case& c : cases) {
+    const Run run = Naowalk(dir, WalkArgs(dir, c.args));
+    INFO(c.args << " -> " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find(c.message) != std::string::npos);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("SIGINT during a walk leaves a log that decodes to its last complete message",
+          "[walk]") {
+  TempDir dir("walk-sigint");
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    std::filesystem::current_path(NAOWALK_SOURCE_DIR);
+    const std::string out = dir.path().string(), log = dir.File("walk.lcmlog");
+    execl(NAOWALK_EXE, NAOWALK_EXE, "walk", "--quiet", "--realtime", "--out", out.c_str(), "--log",
+          log.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  REQUIRE(kill(child, SIGINT) == 0);
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  // The whole file decodes: no truncated tail, every state message complete.
+  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  const auto states =
+      naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
+  CHECK(states.size() > 10);
+  CHECK(states.size() < 800);  // stopped early
+  const std::string summary = ReadText(dir.File("summary.json"));
+  CHECK(JsonNumber(summary, "interrupted") == 1);
+}
