@@ -1,13 +1,18 @@
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "config_file.hpp"
 #include "naowalk/common/error.hpp"
 
 namespace naowalk::app {
 
 int Main(int argc, char** argv) {
   CLI::App root{
-      "naowalk: a NAO walking simulator (Bullet) running the LIPM walk of \"A walk for the Nao\"."};
+      "naowalk: a NAO walking simulator (Bullet) running the LIPM walk of \"A walk for the Nao\".",
+      "naowalk"};
   root.require_subcommand(1);
   int exit_code = kExitOk;
   // Subcommands register here.
@@ -17,7 +22,11 @@ int Main(int argc, char** argv) {
   RegisterStandCommand(root, exit_code);
   RegisterRenderCommand(root, exit_code);
   try {
-    root.parse(argc, argv);
+    // Reverse order: CLI11's vector form takes the last argument first.
+    std::vector<std::string> args =
+        ExpandConfigFile(std::vector<std::string>(argv + std::min(argc, 1), argv + argc));
+    std::reverse(args.begin(), args.end());
+    root.parse(args);
   } catch (const CLI::Success& e) {
     return root.exit(e);  // --help
   } catch (const CLI::ParseError& e) {

@@ -31,6 +31,7 @@ struct WalkFlags {
   RunSettings run;
   sim::SimOptions sim;
   WalkOutputs outputs;
+  std::string config;  // read before parsing (config_file.hpp); kept for --help
   std::string out_dir = "out";
   std::string ik = "lm";
   bool measure = true;
@@ -118,8 +119,11 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
       "ends standing. Writes an LCM log and <out>/summary.json. Exit 0 walked, 1 fell, 2 bad "
       "input, 130 interrupted.");
   auto f = std::make_shared<WalkFlags>();
-  cmd->set_config("--config", "", "Read flags from a TOML file (keys as the long flags); flags "
-                                  "given on the command line win");
+  // A flag may come twice (once from --config): the last one wins.
+  cmd->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  cmd->add_option("--config", f->config,
+                  "Read flags from a TOML file (keys as the long flags, e.g. steps = 4); flags "
+                  "given on the command line win");
   AddWalkParamsOptions(*cmd, f->run.walk);
   cmd->add_option("--ik", f->ik, "IK method: lm (Levenberg-Marquardt), nr (Newton-Raphson), gd "
                                  "(gradient descent)")

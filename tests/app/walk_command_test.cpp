@@ -171,6 +171,33 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
   }
 }
 
+TEST_CASE("--config reads flags from TOML; flags on the command line win", "[walk]") {
+  TempDir dir("walk-config");
+  {
+    std::ofstream toml(dir.File("walk.toml"));
+    toml << "# a short walk\nsteps = 2\nts = 1.0\nspeed-fraction = 0.7\nmeasure = false\n";
+  }
+  const Run run = Naowalk(dir, WalkArgs(dir, "--config '" + dir.File("walk.toml") + "' --ts 1.2"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  CHECK(JsonNumber(summary, "steps_planned") == 2);
+  CHECK(JsonNumber(summary, "duration_s") == Approx(2.4));  // two steps of the flag's ts
+  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
+      log, naowalk::lcm_io::kParamsChannel);
+  REQUIRE(params.size() == 1);
+  CHECK(params[0].speed_fraction == 0.7);
+  CHECK_FALSE(params[0].measure);
+  {
+    std::ofstream toml(dir.File("bad.toml"));
+    toml << "stepz = 2\n";
+  }
+  const Run bad = Naowalk(dir, WalkArgs(dir, "--config '" + dir.File("bad.toml") + "'"));
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--stepz") != std::string::npos);
+}
+
 TEST_CASE("SIGINT during a walk leaves a log that decodes to its last complete message",
           "[walk]") {
   TempDir dir("walk-sigint");
