@@ -44,3 +44,16 @@ if(TARGET naowalk_sim)
                                               NAOWALK_BUILD_DIR="${CMAKE_BINARY_DIR}")
   target_link_libraries(bench_sim PRIVATE naowalk_sim)
 endif()
+
+# Controller (issue 6, paper Figures 20-21): µs per 50 Hz cycle and per part without physics,
+# LM and NR, with and without measurement; then the real `naowalk walk --quiet` for comparison.
+if(TARGET naowalk_control)
+  add_executable(bench_control control_bench.cpp)
+  target_compile_options(bench_control PRIVATE ${NAOWALK_WARNINGS})
+  target_compile_definitions(bench_control PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                  NAOWALK_BUILD_DIR="${CMAKE_BINARY_DIR}")
+  target_link_libraries(bench_control PRIVATE naowalk_control)
+  if(TARGET naowalk)
+    add_dependencies(bench_control naowalk)
+  endif()
+endif()
