@@ -10,6 +10,21 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The stability of a cycle that did not measure: no force, nothing on the ground, zeros.
+stability::StabilityResult MakeUnmeasured() {
+  stability::StabilityResult result{};
+  result.status = stability::MarginStatus::kNoForce;
+  result.cop_S.setZero();
+  result.total_force_N = 0.0;
+  result.margin_m = 0.0;
+  result.on_ground.fill(false);
+  result.hull_size = 0;
+  result.hull_S.fill(Vec2::Zero());
+  return result;
+}
+
+const stability::StabilityResult kUnmeasured = MakeUnmeasured();
+
 double MicrosecondsBetween(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::micro>(to - from).count();
 }
@@ -57,6 +72,10 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
     r.fsr = robot.ReadFsrs();
     r.sensor_positions_S = stability::SensorPositions(r.sample.support, X_S_swing);
     r.stability = stability::Measure(r.sensor_positions_S, r.fsr, options_.stability);
+  } else {
+    r.fsr.setZero();
+    r.sensor_positions_S.fill(Vec3::Zero());
+    r.stability = kUnmeasured;
   }
   const Clock::time_point end = Clock::now();
 

@@ -190,12 +190,15 @@ TEST_CASE("WalkController on NaoSim: sensors placed by the chosen angles, measur
           reference_vs_measured_m, (sen.sensor_positions_S[u] - from_reference_here[u]).norm());
     }
 
-    // measure = false: no FSR read, no area of support, no margin (the record says so; its
-    // sensor positions and CoP are then unspecified).
+    // measure = false: no FSR read, no area of support, no margin: all zeros, status kNoForce.
     REQUIRE_FALSE(none.measured);
     REQUIRE(none.fsr.isZero(0.0));
     REQUIRE(none.stability.hull_size == 0);
     REQUIRE(none.stability.total_force_N == 0.0);
+    REQUIRE(none.stability.status == naowalk::stability::MarginStatus::kNoForce);
+    REQUIRE(none.stability.cop_S.isZero(0.0));
+    REQUIRE(none.stability.margin_m == 0.0);
+    for (const auto& p : none.sensor_positions_S) REQUIRE(p.isZero(0.0));
 
     // The measurement does not feed back: the same robot gets the same commands.
     REQUIRE(MaxAbsDiff(sen.q_command, ref.q_command) == 0.0);
