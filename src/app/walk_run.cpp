@@ -9,11 +9,13 @@
 #include "naowalk/control/plan_check.hpp"
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/control/walk_statistics.hpp"
+#include "naowalk/common/error.hpp"
 #include "naowalk/lcm_io/channels.hpp"
 #include "naowalk/lcm_io/fan_out_publisher.hpp"
 #include "naowalk/lcm_io/lcm_publisher.hpp"
 #include "naowalk/lcm_io/log_file_publisher.hpp"
 #include "naowalk/lcm_io/publisher.hpp"
+#include "naowalk/render/render_error.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "naowalk/stability/sole_support.hpp"
 
@@ -63,7 +65,11 @@ class VideoTap {
  public:
   VideoTap(const WalkOutputs& outputs, const lipm::WalkPlan& plan) {
     if (!outputs.video) return;
-    video_.emplace(*outputs.video);
+    try {
+      video_.emplace(*outputs.video);
+    } catch (const render::RenderError& e) {
+      throw InputError(e.what());  // ffmpeg or OSMesa cannot start: the user's setup
+    }
     for (const lipm::Footstep& step : plan.Footsteps()) {
       Iso3 X_W_sole = Iso3::Identity();
       X_W_sole.translation() = step.p_W;
@@ -115,18 +121,17 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   sim::NaoSim robot(sim_options);  // a missing or bad URDF stops here
   const control::PlanCheck check = control::CheckPlan(plan, run.controller);
   control::RequireReachable(check, run.walk);
-  VideoTap video(outputs, plan);  // a missing ffmpeg stops here, before the walk
   const std::unique_ptr<lcm_io::Publisher> publisher = MakePublisher(outputs);
+  naowalk::walk_params_t params_msg;
+  FillParams(run, 0, params_msg);  // configured at simulated time 0
+  lcm_io::Publish(*publisher, lcm_io::kParamsChannel, params_msg);
+  VideoTap video(outputs, plan);  // a missing ffmpeg stops here, before the walk
 
   // Pose B, held until the contacts settle.
   robot.PlaceStanding(check.q_start);
   robot.Advance(kHoldS);
-  const double t0 = robot.TimeS();
   const double x0 = robot.Truth().X_W_torso.translation().x();
 
-  naowalk::walk_params_t params_msg;
-  FillParams(run, ToUtime(t0), params_msg);
-  lcm_io::Publish(*publisher, lcm_io::kParamsChannel, params_msg);
 
   const double cycle = run.controller.cycle_s;
   const int cycles = static_cast<int>(std::floor(plan.Duration() / cycle + 1e-9)) + 1;

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -38,10 +39,11 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-// Runs naowalk with args (from the source folder, where urdf/ is), capturing stdout and stderr.
-Run Naowalk(const TempDir& dir, const std::string& args) {
+// Runs naowalk with args (from the source folder, where urdf/ is), capturing stdout and stderr;
+// env is prepended to the command (e.g. "PATH=/nonexistent").
+Run Naowalk(const TempDir& dir, const std::string& args, const std::string& env = "") {
   const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
-  const std::string command = "cd '" + std::string(NAOWALK_SOURCE_DIR) + "' && '" +
+  const std::string command = "cd '" + std::string(NAOWALK_SOURCE_DIR) + "' && " + env + " '" +
                               std::string(NAOWALK_EXE) + "' " + args + " >'" + out + "' 2>'" +
                               err + "'";
   const int status = std::system(command.c_str());
@@ -169,6 +171,31 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
     CHECK(run.err.find(c.message) != std::string::npos);
     CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
   }
+}
+
+TEST_CASE("Video errors: a missing ffmpeg or an unwritable path is one clear line; the log reads",
+          "[walk]") {
+  TempDir dir("walk-video");
+  const std::string video = "--steps 2 --video '" + dir.File("walk.mp4") + "'";
+  const Run unwritable =
+      Naowalk(dir, WalkArgs(dir, "--steps 2 --video /nonexistent-folder/walk.mp4"));
+  INFO(unwritable.err);
+  CHECK(unwritable.exit_code == 2);
+  CHECK(unwritable.err.find("/nonexistent-folder/walk.mp4") != std::string::npos);
+  CHECK(std::count(unwritable.err.begin(), unwritable.err.end(), '\n') == 1);
+  // Without ffmpeg on PATH (naowalk itself is started by its full path).
+  const Run no_ffmpeg = Naowalk(dir, WalkArgs(dir, video), "PATH=/nonexistent");
+  INFO(no_ffmpeg.err);
+  CHECK(no_ffmpeg.exit_code == 2);
+  CHECK(no_ffmpeg.err.find("ffmpeg") != std::string::npos);
+  CHECK(std::count(no_ffmpeg.err.begin(), no_ffmpeg.err.end(), '\n') == 1);
+  // The log written before the video failed is complete and readable.
+  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
+            log, naowalk::lcm_io::kParamsChannel).size() == 1);
+  // With ffmpeg the same walk records its video.
+  CHECK(Naowalk(dir, WalkArgs(dir, video)).exit_code == 0);
+  CHECK(std::filesystem::file_size(dir.File("walk.mp4")) > 1000);
 }
 
 TEST_CASE("--config reads flags from TOML; flags on the command line win", "[walk]") {
