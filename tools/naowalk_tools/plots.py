@@ -1,0 +1,180 @@
+"""PNG plots of walk logs (matplotlib, Agg backend: no display needed).
+
+Single log: margin vs time, CoP path over the support polygons seen from above, joint tracking
+errors, controller time per cycle. Several logs: overlaid margins (paper Figures 10-19) and
+overlaid controller times (Figures 20-21)."""
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+
+from . import analysis  # noqa: E402
+
+# The joints of the paper's Figures 22-24: the moving foot's ankle, HipYawPitch (one motor for
+# both legs, read on the left), and "a hip joint" the paper does not name (here LHipRoll).
+TRACKED_JOINTS = [
+    ("swing:AnklePitch", "moving foot's AnklePitch (paper Figure 22)"),
+    ("LHipYawPitch", "HipYawPitch (paper Figure 23)"),
+    ("LHipRoll", "a hip joint: LHipRoll (paper Figure 24)"),
+]
+
+
+def _save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def _shade_single_support(ax, log):
+    for n, (start, end) in enumerate(analysis.single_support_spans(log)):
+        ax.axvspan(start, end, color="0.9", zorder=0, label="single support" if n == 0 else None)
+
+
+def plot_margin(log, path):
+    """Measured and ground-truth stability margin (mm) vs simulated time (s)."""
+    t, margin, margin_gt = analysis.margins(log)
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    _shade_single_support(ax, log)
+    ax.plot(t, margin * 1e3, lw=1.2, label="measured (FSR CoP, sensor AoS)")
+    ax.plot(t, margin_gt * 1e3, lw=1.0, ls="--", label="ground truth (contact CoP, foot AoS)")
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("simulated time [s]")
+    ax.set_ylabel("stability margin [mm]")
+    ax.set_title("Stability margin: %s" % log.path)
+    ax.legend(loc="lower right", fontsize="small")
+    return _save(fig, path)
+
+
+def plot_cop(log, path, polygon_every=10):
+    """CoP path (measured and ground truth) over the areas of support, world x y seen from
+    above; one AoS outline every polygon_every cycles."""
+    _, cop, cop_gt, polygons = analysis.cop_world(log)
+    fig, ax = plt.subplots(figsize=(10, 6))
+    for n, polygon in enumerate(polygons[::polygon_every]):
+        if len(polygon) >= 2:
+            closed = np.vstack([polygon, polygon[:1]])
+            ax.plot(closed[:, 0], closed[:, 1], color="tab:green", lw=0.6, alpha=0.35,
+                    label="area of support (every %d cycles)" % polygon_every if n == 0 else None)
+    ax.plot(cop[:, 0], cop[:, 1], lw=1.2, color="tab:blue", label="CoP measured")
+    ax.plot(cop_gt[:, 0], cop_gt[:, 1], lw=1.0, ls="--", color="tab:red", label="CoP ground truth")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("world x [m]")
+    ax.set_ylabel("world y [m]")
+    ax.set_title("CoP inside the support polygons, from above")
+    ax.legend(loc="best", fontsize="small")
+    return _save(fig, path)
+
+
+def _plot_tracking_axis(ax, log, joint, title):
+    t, commanded_error, reference_error = analysis.tracking_errors(log, joint)
+    _shade_single_support(ax, log)
+    ax.plot(t, np.degrees(commanded_error), lw=1.0,
+            label="commanded - measured (RMS %.2f deg)" % np.degrees(analysis.rms(commanded_error)))
+    ax.plot(t, np.degrees(reference_error), lw=0.8, ls="--",
+            label="servo setpoint - measured (RMS %.2f deg)" % np.degrees(analysis.rms(reference_error)))
+    ax.axhline(0.0, color="k", lw=0.6)
+    ax.set_ylabel("error [deg]")
+    ax.set_title(title, fontsize="medium")
+    ax.legend(loc="upper right", fontsize="x-small")
+
+
+def plot_tracking(log, path, joints=TRACKED_JOINTS):
+    """Tracking error (deg) vs time of each (joint, title) in joints, one panel each."""
+    fig, axes = plt.subplots(len(joints), 1, figsize=(10, 2.8 * len(joints)), sharex=True, squeeze=False)
+    for ax, (joint, title) in zip(axes[:, 0], joints):
+        _plot_tracking_axis(ax, log, joint, title)
+    axes[-1, 0].set_xlabel("simulated time [s]")
+    return _save(fig, path)
+
+
+def plot_timing(log, path):
+    """Controller time per cycle (us, log scale) vs cycle number, whole cycle and its parts."""
+    timing = log.timing
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    cycles = np.arange(len(timing))
+    for field, label in (("cycle_us", "whole cycle"), ("ik_us", "IK"), ("lipm_us", "LIPM"),
+                         ("measure_us", "measurement")):
+        values = timing.array(field).astype(float) if len(timing) else np.zeros(0)
+        shown = np.where(values > 0, values, np.nan)
+        median = np.median(values) if len(values) else float("nan")
+        ax.plot(cycles, shown, lw=0.8, label="%s (median %.1f us)" % (label, median))
+    ax.axhline(analysis.BUDGET_US, color="k", ls=":", lw=1.0, label="20 ms budget (paper §4.5)")
+    ax.set_yscale("log")
+    ax.set_xlabel("controller cycle")
+    ax.set_ylabel("time [us]")
+    ax.set_title("Controller time per cycle")
+    ax.legend(loc="center right", fontsize="small")
+    return _save(fig, path)
+
+
+def plot_log(log, out_dir, joints=TRACKED_JOINTS):
+    """The four plots of one log into out_dir; returns {name: path}."""
+    os.makedirs(out_dir, exist_ok=True)
+    return {
+        "margin": plot_margin(log, os.path.join(out_dir, "margin.png")),
+        "cop": plot_cop(log, os.path.join(out_dir, "cop.png")),
+        "tracking": plot_tracking(log, os.path.join(out_dir, "tracking.png"), joints),
+        "timing": plot_timing(log, os.path.join(out_dir, "timing.png")),
+    }
+
+
+def _walk_start(log):
+    """Simulated time (s) of the first cycle of the first step (0 if unknown)."""
+    state = log.state
+    if not len(state):
+        return 0.0
+    step = state.array("step")
+    started = np.nonzero(step >= 0)[0]
+    return float(state.t[started[0]]) if len(started) else 0.0
+
+
+def plot_margin_overlay(runs, path, title, normalized_time=False, ground_truth=True):
+    """Measured margin (and ground truth in a second panel) of several runs [(label, log)] over
+    time; with normalized_time the axis is (t - walk start) / (ts + td), in steps (Figure 14)."""
+    panels = 2 if ground_truth else 1
+    fig, axes = plt.subplots(panels, 1, figsize=(10, 3.6 * panels), sharex=True, squeeze=False)
+    for label, log in runs:
+        t, margin, margin_gt = analysis.margins(log)
+        if normalized_time and log.params is not None:
+            t = (t - _walk_start(log)) / (log.params.ts + log.params.td)
+        line, = axes[0, 0].plot(t, margin * 1e3, lw=1.0, label=label)
+        if ground_truth:
+            axes[1, 0].plot(t, margin_gt * 1e3, lw=1.0, color=line.get_color(), label=label)
+    axes[0, 0].set_title(title)
+    axes[0, 0].set_ylabel("measured margin [mm]")
+    if ground_truth:
+        axes[1, 0].set_ylabel("ground-truth margin [mm]")
+    for ax in axes[:, 0]:
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.legend(loc="lower right", fontsize="small")
+    axes[-1, 0].set_xlabel("time since the first step / (ts + td) [steps]" if normalized_time
+                           else "simulated time [s]")
+    return _save(fig, path)
+
+
+def plot_timing_overlay(runs, path, title, field="cycle_us"):
+    """Controller time per cycle (us, log scale) of several runs [(label, log)] (Figures 20-21)."""
+    fig, ax = plt.subplots(figsize=(10, 4.5))
+    for label, log in runs:
+        values = log.timing.array(field).astype(float) if len(log.timing) else np.zeros(0)
+        median = np.median(values) if len(values) else float("nan")
+        ax.plot(np.arange(len(values)), values, lw=0.8, label="%s (median %.1f us)" % (label, median))
+    ax.axhline(analysis.BUDGET_US, color="k", ls=":", lw=1.0, label="20 ms budget")
+    ax.set_yscale("log")
+    ax.set_xlabel("controller cycle")
+    ax.set_ylabel("time per cycle [us]")
+    ax.set_title(title)
+    ax.legend(loc="center right", fontsize="small")
+    return _save(fig, path)
+
+
+def plot_tracking_single(log, joint, title, path):
+    """One joint's tracking error vs time (Figures 22-24)."""
+    fig, ax = plt.subplots(figsize=(10, 3.6))
+    _plot_tracking_axis(ax, log, joint, title)
+    ax.set_xlabel("simulated time [s]")
+    return _save(fig, path)
