@@ -51,6 +51,9 @@ foreach(module common lipm kinematics ik stability lcm_io control sim render app
     add_subdirectory(tests/${module})
   endif()
 endforeach()
+if(EXISTS ${CMAKE_SOURCE_DIR}/tests/tools/CMakeLists.txt)
+  add_subdirectory(tests/tools)  # pytest of the Python tools in tools/
+endif()
 if(EXISTS ${CMAKE_SOURCE_DIR}/tests/bench/CMakeLists.txt)
   add_subdirectory(tests/bench)
 endif()

@@ -80,6 +80,20 @@ def margin_stats(log):
     return {"measured": _stats(measured), "ground_truth": _stats(truth), "error": error_stats}
 
 
+def cop_error_rms(log):
+    """RMS distance (m) between the measured and the ground-truth CoP over the walking cycles
+    that measured a CoP (both are in the same support-sole frame)."""
+    stability = log.stability
+    if not len(stability):
+        return float("nan")
+    status = stability.array("status")
+    keep = walking_mask(log) & (status != STATUS_NOT_MEASURED) & (status != STATUS_NO_CONTACT)
+    if not keep.any():
+        return float("nan")
+    error = stability.array("cop_S")[keep] - stability.array("cop_gt_S")[keep]
+    return float(np.sqrt(np.mean(np.sum(error ** 2, axis=1))))
+
+
 def support_poses_world(log):
     """For each stability message that has a state message of the same utime: (indices into
     stability, R_WS (n,3,3), p_WS (n,3)), the support-sole frame in the world, composed from the

@@ -1,0 +1,68 @@
+"""Shared fixtures of the tools' tests: paths of the checkout and build, a synthetic walk log
+written with the generated Python types, a helper to run the tools/ scripts as a user would, and
+the real `naowalk walk` (tests that need it skip, saying why, while build/naowalk has no walk)."""
+import json
+import os
+import subprocess
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.environ.get("NAOWALK_BUILD") or os.path.join(ROOT, "build")
+for path in (os.path.join(ROOT, "tools"), os.path.join(BUILD, "python"), os.path.dirname(__file__)):
+    if path not in sys.path:
+        sys.path.insert(0, path)
+
+import synthetic_walk  # noqa: E402  (needs the paths above)
+
+NAOWALK = os.path.join(BUILD, "naowalk")
+
+
+def run_tool(name, *args, timeout=1800):
+    """Runs tools/<name> ARGS as a subprocess; returns the CompletedProcess (text output)."""
+    env = dict(os.environ, NAOWALK_BUILD=BUILD)
+    env.pop("NAOWALK_BIN", None)
+    return subprocess.run([os.path.join(ROOT, "tools", name), *map(str, args)], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture(scope="session")
+def synthetic_log(tmp_path_factory):
+    """(path, truth) of the synthetic walk log (tests/tools/synthetic_walk.py)."""
+    path = str(tmp_path_factory.mktemp("synthetic") / "walk.lcmlog")
+    return path, synthetic_walk.write(path)
+
+
+def walk_unavailable_reason():
+    """None if build/naowalk has a walk subcommand, else why not. CLI11 answers `naowalk walk
+    --help` with the top-level help and exit code 0 when there is no walk subcommand, so the help
+    must also show the walk's --steps and --log."""
+    if not os.access(NAOWALK, os.X_OK):
+        return "%s is not built" % NAOWALK
+    probe = subprocess.run([NAOWALK, "walk", "--help"], capture_output=True, text=True, timeout=60)
+    if probe.returncode != 0 or "--steps" not in probe.stdout or "--log" not in probe.stdout:
+        return ("build/naowalk has no walk subcommand yet (`naowalk walk --help` exits %d without the walk's "
+                "--steps and --log)" % probe.returncode)
+    return None
+
+
+@pytest.fixture(scope="session")
+def naowalk_walk():
+    """The path of build/naowalk; skips the test while it has no `walk` subcommand."""
+    reason = walk_unavailable_reason()
+    if reason:
+        pytest.skip(reason)
+    return NAOWALK
+
+
+@pytest.fixture(scope="session")
+def short_walk(naowalk_walk, tmp_path_factory):
+    """A real 2-step walk: (log path, summary dict, exit code)."""
+    out = tmp_path_factory.mktemp("short_walk")
+    log = out / "walk.lcmlog"
+    walk = subprocess.run([naowalk_walk, "walk", "--steps", "2", "--seed", "1", "--log", str(log),
+                           "--out", str(out), "--quiet"], capture_output=True, text=True, timeout=900)
+    assert walk.returncode in (0, 1), walk.stderr
+    with open(out / "summary.json") as stream:
+        return str(log), json.load(stream), walk.returncode

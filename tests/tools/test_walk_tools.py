@@ -1,0 +1,79 @@
+"""The tools on real walks of build/naowalk (skipped, with the reason, while it has no walk):
+a short walk read and plotted, a sweep over two values, and reproduce --quick."""
+import csv
+import os
+import re
+
+import numpy as np
+
+from conftest import run_tool
+from lcm_fields import expected_columns
+from naowalk_tools import logreader
+from png_check import assert_plot_png
+
+CHANNEL_TYPES = {"NAOWALK_PARAMS": "walk_params_t", "NAOWALK_STATE": "walk_state_t",
+                 "NAOWALK_STABILITY": "stability_t", "NAOWALK_TIMING": "controller_timing_t"}
+
+
+def test_reader_finds_every_channel_of_a_short_walk(short_walk):
+    path, summary, _ = short_walk
+    log = logreader.read_log(path)
+    counts = log.counts()
+    assert counts["NAOWALK_PARAMS"] == 1 and log.params.steps == 2 == summary["steps_planned"]
+    utime = log.state.utime
+    duration_s = (utime[-1] - utime[0]) / 1e6
+    for name in ("NAOWALK_STATE", "NAOWALK_STABILITY", "NAOWALK_TIMING"):
+        assert np.array_equal(log.channels[name].utime, utime), name
+        assert abs(counts[name] - duration_s * 50) <= 1, (name, counts[name], duration_s)
+    assert np.all(np.diff(utime) == 20000)
+    assert log.state.array("q_measured").shape == (len(log.state), 12)
+
+
+def test_plots_and_csv_of_a_short_walk(short_walk, tmp_path):
+    path, _, _ = short_walk
+    result = run_tool("plot", path, "--out", tmp_path, "--csv")
+    assert result.returncode == 0, result.stderr
+    for name in ("margin.png", "cop.png", "tracking.png", "timing.png"):
+        assert_plot_png(os.path.join(tmp_path, name))
+    log = logreader.read_log(path)
+    counts = {"num_joints": 12, "num_aos_points": max(log.stability.array("num_aos_points"))}
+    for channel, type_name in CHANNEL_TYPES.items():
+        with open(os.path.join(tmp_path, channel + ".csv"), newline="") as stream:
+            rows = list(csv.reader(stream))
+        assert rows[0] == expected_columns(type_name, counts), channel
+        assert len(rows) - 1 == len(log.channels[channel])
+
+
+def test_sweep_over_two_values(naowalk_walk, tmp_path):
+    result = run_tool("sweep", "--param", "sx=0.03,0.035", "--steps", "2", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "2/2" in result.stderr  # the progress bar reached the end
+    runs = sorted(os.listdir(tmp_path / "runs"))
+    assert runs == ["sx=0.03", "sx=0.035"]
+    for run in runs:
+        assert os.path.getsize(tmp_path / "runs" / run / "walk.lcmlog") > 0
+        assert os.path.isfile(tmp_path / "runs" / run / "summary.json")
+        assert logreader.read_log(str(tmp_path / "runs" / run / "walk.lcmlog")).params.sx in (0.03, 0.035)
+    with open(tmp_path / "sweep.csv", newline="") as stream:
+        rows = list(csv.DictReader(stream))
+    assert [row["value"] for row in rows] == ["0.03", "0.035"]
+    assert all(row["steps_planned"] == "2" and row["outcome"] in ("walked", "fell") for row in rows)
+    assert_plot_png(str(tmp_path / "margin.png"))
+
+
+def test_reproduce_quick_writes_a_report_with_its_figures(naowalk_walk, tmp_path):
+    result = run_tool("reproduce", "--quick", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    with open(tmp_path / "REPORT.md") as stream:
+        report = stream.read()
+    images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", report)
+    for number in range(10, 25):
+        assert "## Figure %d:" % number in report
+    assert {"fig%d.png" % n for n in range(10, 25)} <= set(images) | {"fig23.png"}
+    for image in images:
+        assert_plot_png(str(tmp_path / image))
+    rows = [line for line in report.splitlines() if re.match(r"^\| \d\d \|", line)]
+    assert len(rows) >= 20
+    for row in rows:
+        cells = [cell.strip() for cell in row.strip("|").split("|")]
+        assert cells[-2] in ("**yes**", "**no**", "**n/a**", "—") and cells[-1] in ("**yes**", "**no**", "**n/a**", "—")

@@ -1,0 +1,466 @@
+"""The experiments of the paper's §4.3-4.5 (Figures 10-24) as walks to run, plots to draw, and
+the paper's findings as rules evaluated on the runs (verdicts.py).
+
+Every run is the standard walk (naowalk walk's defaults, read back from the baseline run's
+NAOWALK_PARAMS) with a few parameters changed. Margin statistics are taken over the walking
+cycles (0 <= step < steps) of each log; "p5" is the 5th percentile, robust to single-cycle
+spikes, "min" the smallest value."""
+import math
+
+import numpy as np
+
+from . import analysis, verdicts
+
+# Ground truth does not decide this claim (timing, tracking, falls are read directly).
+MEASURED, GROUND_TRUTH = "measured", "ground_truth"
+# Standard deviation of the FSR noise for Figure 10 (N): the paper's sensors read a small
+# non-zero force in the air; without noise the simulated FSRs of a foot in the air read exactly 0
+# and filtering could change nothing.
+FIGURE10_FSR_NOISE_N = 0.5
+# Joints of Figures 22-24 (plots.TRACKED_JOINTS) and all leg joints for the speed-fraction claim.
+SWING_ANKLE, HIP_YAW_PITCH, HIP_JOINT = "swing:AnklePitch", "LHipYawPitch", "LHipRoll"
+
+
+class RunData:
+    """One run of the reproduction with what the rules need: outcome, log, margin statistics
+    (analysis.margin_stats), timing statistics, tracking RMS per joint over the walking cycles."""
+
+    def __init__(self, label, result, log):
+        self.label, self.result, self.log = label, result, log
+        summary = result.summary or {}
+        self.fell = bool(summary.get("fell", result.exit_code == 1))
+        self.stats = analysis.margin_stats(log) if log is not None else None
+        self.timing = analysis.timing_stats(log) if log is not None else None
+        self.tracking = _tracking_rms(log) if log is not None else {}
+
+    def stat(self, source, name):
+        """Margin statistic name (min, p5, mean, max) of source (measured, ground_truth), m."""
+        return self.stats[source][name] if self.stats is not None else float("nan")
+
+    def score(self, source, name="p5"):
+        return verdicts.score(self.fell, self.stat(source, name)) if self.log is not None else None
+
+
+def _tracking_rms(log):
+    """Joint (NAOqi name or swing:NAME) -> RMS of commanded - measured over the walking cycles, rad."""
+    state = log.state
+    if not len(state):
+        return {}
+    steps = log.params.steps if log.params is not None else np.iinfo(np.int32).max
+    step = state.array("step")
+    walking = (step >= 0) & (step < steps)
+    names = list(state.messages[0].joint_names) + [SWING_ANKLE]
+    return {name: analysis.rms(analysis.tracking_errors(log, name)[1][walking]) for name in names}
+
+
+def _mm(value):
+    return "n/a" if value is None or math.isnan(value) else "%.1f mm" % (value * 1e3)
+
+
+def _outcome(run):
+    if run is None:
+        return "not run"
+    if run.log is None:
+        return run.result.outcome + (" (%s)" % run.result.error if run.result.error else "")
+    if run.fell:
+        summary = run.result.summary or {}
+        when = summary.get("fall_time_s")
+        return "fell" + (" at %.1f s" % when if isinstance(when, (int, float)) else "")
+    return "walked"
+
+
+def describe_margins(runs, labels, name="p5"):
+    """'label: p5 X mm (ground truth Y mm), walked; ...' for the labels."""
+    parts = []
+    for label in labels:
+        run = runs.get(label)
+        if run is None or run.log is None:
+            parts.append("%s: %s" % (label, _outcome(run)))
+            continue
+        parts.append("%s: %s %s (ground truth %s), %s" % (label, name, _mm(run.stat(MEASURED, name)),
+                                                          _mm(run.stat(GROUND_TRUTH, name)), _outcome(run)))
+    return "; ".join(parts)
+
+
+class Claim:
+    """One finding of the paper with the rule that checks it. evaluate(runs, source) gives the
+    verdict for a margin source; sources lists the sources it applies to (None: the rule does not
+    use the margin, one verdict for both columns); found(runs) describes the numbers."""
+
+    def __init__(self, text, rule, evaluate, found, sources=(MEASURED, GROUND_TRUTH)):
+        self.text, self.rule, self.evaluate, self.found, self.sources = text, rule, evaluate, found, sources
+
+    def verdicts(self, runs):
+        """{MEASURED: verdict or "-", GROUND_TRUTH: verdict or "-"} ("-": not applicable)."""
+        if self.sources is None:
+            verdict = self.evaluate(runs, None)
+            return {MEASURED: verdict, GROUND_TRUTH: verdict}
+        return {source: self.evaluate(runs, source) if source in self.sources else "-"
+                for source in (MEASURED, GROUND_TRUTH)}
+
+
+def _scores(runs, labels, source, name="p5"):
+    return {label: runs[label].score(source, name) if runs.get(label) is not None else None for label in labels}
+
+
+def least_claim(text, label, labels, name="p5"):
+    return Claim(text, "%s of %s is the lowest of %s (a fall ranks lowest)" % (name, label, ", ".join(labels)),
+                 lambda runs, source: verdicts.is_least_stable(_scores(runs, labels, source, name), label),
+                 lambda runs: describe_margins(runs, labels, name))
+
+
+def most_claim(text, label, labels, name="p5"):
+    return Claim(text, "%s of %s is the highest of %s (a fall ranks lowest)" % (name, label, ", ".join(labels)),
+                 lambda runs, source: verdicts.is_most_stable(_scores(runs, labels, source, name), label),
+                 lambda runs: describe_margins(runs, labels, name))
+
+
+def ordered_claim(text, labels, name="p5"):
+    return Claim(text, "%s decreases strictly along %s (a fall ranks lowest)" % (name, " > ".join(labels)),
+                 lambda runs, source: verdicts.is_ordered(_scores(runs, labels, source, name), labels),
+                 lambda runs: describe_margins(runs, labels, name))
+
+
+def _similar(runs, labels, source):
+    if any(runs.get(label) is None or runs[label].log is None for label in labels):
+        return None
+    return verdicts.all_true(not any(runs[label].fell for label in labels),
+                             verdicts.are_similar(runs[label].stat(source, "p5") for label in labels))
+
+
+def similar_claim(text, labels):
+    return Claim(text, "none of %s fell and their p5 spread is <= %d %% of their mean"
+                 % (", ".join(labels), round(verdicts.SIMILAR_FRACTION * 100)),
+                 lambda runs, source: _similar(runs, labels, source),
+                 lambda runs: describe_margins(runs, labels))
+
+
+def _fall_verdict(runs, labels, want_fall):
+    if any(runs.get(label) is None or runs[label].log is None for label in labels):
+        return None
+    return all(runs[label].fell == want_fall for label in labels)
+
+
+def falls_claim(text, labels, want_fall):
+    return Claim(text, "%s %s" % (", ".join(labels), "fell" if want_fall else "did not fall"),
+                 lambda runs, source: _fall_verdict(runs, labels, want_fall),
+                 lambda runs: "; ".join("%s: %s" % (label, _outcome(runs.get(label))) for label in labels),
+                 sources=None)
+
+
+def _rejected(runs, label):
+    run = runs.get(label)
+    return None if run is None else run.result.exit_code == 2
+
+
+def rejected_claim(text, label):
+    return Claim(text, "naowalk walk rejects %s as bad input (exit code 2: unreachable plan)" % label,
+                 lambda runs, source: _rejected(runs, label),
+                 lambda runs: "%s: %s" % (label, _outcome(runs.get(label))), sources=None)
+
+
+# --- Figures 10-12: the measurement procedure (§4.3) ---
+
+def _margin_series(run):
+    _, margin, _ = analysis.margins(run.log)
+    return margin[analysis.walking_mask(run.log)]
+
+
+def _rms_difference(a, b):
+    """RMS of the difference of two runs' measured margins over their common walking cycles."""
+    x, y = _margin_series(a), _margin_series(b)
+    n = min(len(x), len(y))
+    return analysis.rms(x[:n] - y[:n])
+
+
+def _error_claim(text, better, worse):
+    def evaluate(runs, source):
+        if runs.get(better) is None or runs.get(worse) is None or runs[better].log is None or runs[worse].log is None:
+            return None
+        return verdicts.less(runs[better].stats["error"]["rms"], runs[worse].stats["error"]["rms"])
+
+    def found(runs):
+        return "; ".join("%s: RMS(measured - ground truth) %s" % (label, _mm(runs[label].stats["error"]["rms"])
+                                                                   if runs.get(label) and runs[label].log else "n/a")
+                         for label in (better, worse))
+    return Claim(text, "RMS(measured - ground-truth margin) of %s < that of %s" % (better, worse),
+                 evaluate, found, sources=(GROUND_TRUTH,))
+
+
+def _mean_higher_claim(text, higher, lower):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in (higher, lower)):
+            return None
+        return verdicts.less(runs[lower].stat(source, "mean"), runs[higher].stat(source, "mean"))
+    return Claim(text, "mean measured margin of %s > that of %s" % (higher, lower), evaluate,
+                 lambda runs: describe_margins(runs, (higher, lower), "mean"), sources=(MEASURED,))
+
+
+def _spike_claim(text, spiky, calm):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in (spiky, calm)):
+            return None
+        if source == MEASURED:
+            return verdicts.less(runs[calm].stat(MEASURED, "max"), runs[spiky].stat(MEASURED, "max"))
+        return verdicts.less(runs[calm].stats["error"]["max_over"], runs[spiky].stats["error"]["max_over"])
+
+    def found(runs):
+        parts = []
+        for label in (spiky, calm):
+            run = runs.get(label)
+            if run is None or run.log is None:
+                parts.append("%s: %s" % (label, _outcome(run)))
+            else:
+                parts.append("%s: max margin %s, largest overestimate of the true margin %s"
+                             % (label, _mm(run.stat(MEASURED, "max")), _mm(run.stats["error"]["max_over"])))
+        return "; ".join(parts)
+    return Claim(text, "measured: max margin of %s > that of %s; ground truth: its largest overestimate "
+                 "(measured - true margin) is larger too" % (spiky, calm), evaluate, found)
+
+
+def _no_difference_claim(text, a, b, fraction=0.1):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in (a, b)):
+            return None
+        mean = abs(runs[a].stat(MEASURED, "mean"))
+        return verdicts.less(_rms_difference(runs[a], runs[b]), fraction * mean)
+
+    def found(runs):
+        if any(runs.get(label) is None or runs[label].log is None for label in (a, b)):
+            return "; ".join("%s: %s" % (label, _outcome(runs.get(label))) for label in (a, b))
+        return ("RMS difference of the measured margins %s (mean margin %s); RMS error vs ground truth: "
+                "%s %s, %s %s" % (_mm(_rms_difference(runs[a], runs[b])), _mm(runs[a].stat(MEASURED, "mean")),
+                                  a, _mm(runs[a].stats["error"]["rms"]), b, _mm(runs[b].stats["error"]["rms"])))
+    return Claim(text, "RMS difference of the two measured margins < %d %% of the mean margin of %s"
+                 % (round(fraction * 100), a), evaluate, found, sources=(MEASURED,))
+
+
+# --- Figures 20-21: controller time (§4.5) ---
+
+def _timing_found(runs, labels):
+    parts = []
+    for label in labels:
+        run = runs.get(label)
+        if run is None or run.log is None:
+            parts.append("%s: %s" % (label, _outcome(run)))
+            continue
+        cycle = run.timing["cycle"]
+        parts.append("%s: cycle median %.1f us, p99 %.1f us, max %.1f us, %.1f %% within 20 ms, measurement "
+                     "median %.2f us" % (label, cycle["median"], cycle["p99"], cycle["max"],
+                                         100 * cycle["within_budget"], run.timing["measure"]["median"]))
+    return "; ".join(parts)
+
+
+def _paired_faster(fast, slow):
+    a = fast.log.timing.array("cycle_us").astype(float)
+    b = slow.log.timing.array("cycle_us").astype(float)
+    n = min(len(a), len(b))
+    return float(np.mean(a[:n] < b[:n])) if n else float("nan")
+
+
+def _faster_claim(text, fast, slow, paired_fraction=0.9):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in (fast, slow)):
+            return None
+        return verdicts.all_true(
+            verdicts.less(runs[fast].timing["cycle"]["median"], runs[slow].timing["cycle"]["median"]),
+            verdicts.less(paired_fraction, _paired_faster(runs[fast], runs[slow]) + 1e-12))
+
+    def found(runs):
+        text = _timing_found(runs, (fast, slow))
+        if all(runs.get(label) is not None and runs[label].log is not None for label in (fast, slow)):
+            text += "; %s faster in %.1f %% of the cycles (paired by cycle number)" % (
+                fast, 100 * _paired_faster(runs[fast], runs[slow]))
+        return text
+    return Claim(text, "median cycle time of %s < that of %s, and %s is faster in >= %d %% of the cycles "
+                 "paired by number" % (fast, slow, fast, round(paired_fraction * 100)), evaluate, found, sources=None)
+
+
+def _budget_claim(text, labels, statistic, threshold_rule):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in labels):
+            return None
+        if statistic == "within_budget":
+            return all(runs[label].timing["cycle"]["within_budget"] >= 0.95 for label in labels)
+        return all(runs[label].timing["cycle"]["max"] < analysis.BUDGET_US for label in labels)
+    return Claim(text, threshold_rule, evaluate, lambda runs: _timing_found(runs, labels), sources=None)
+
+
+def _measurement_cost_claim(text, measuring, not_measuring):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in (measuring, not_measuring)):
+            return None
+        measure = runs[measuring].timing["measure"]
+        return verdicts.all_true(
+            verdicts.less(0.0, measure["median"]),
+            verdicts.less(measure["median"], runs[not_measuring].timing["cycle"]["median"]),
+            verdicts.less(measure["iqr"], 0.5 * measure["median"] + 1e-12))
+    return Claim(text, "0 < median measurement time < median cycle time of %s, and its interquartile range "
+                 "<= half its median" % not_measuring, evaluate,
+                 lambda runs: _timing_found(runs, (measuring, not_measuring)), sources=None)
+
+
+# --- Figures 22-24: tracking (§4.5) ---
+
+def _deg(value):
+    return "n/a" if value is None or math.isnan(value) else "%.2f deg" % math.degrees(value)
+
+
+def _tracking_order_claim(text, label):
+    joints = (SWING_ANKLE, HIP_YAW_PITCH, HIP_JOINT)
+
+    def evaluate(runs, source):
+        run = runs.get(label)
+        if run is None or run.log is None:
+            return None
+        values = [run.tracking.get(joint, float("nan")) for joint in joints]
+        return verdicts.all_true(verdicts.less(values[1], values[0]), verdicts.less(values[2], values[1]))
+
+    def found(runs):
+        run = runs.get(label)
+        if run is None or run.log is None:
+            return "%s: %s" % (label, _outcome(run))
+        return "RMS(commanded - measured) over the walk: " + ", ".join(
+            "%s %s" % (joint, _deg(run.tracking.get(joint, float("nan")))) for joint in joints)
+    return Claim(text, "RMS tracking error: moving-foot AnklePitch > HipYawPitch > LHipRoll", evaluate, found,
+                 sources=None)
+
+
+def _mean_tracking(run):
+    values = [v for name, v in run.tracking.items() if not name.startswith("swing:")]
+    return float(np.mean(values)) if values else float("nan")
+
+
+def _speed_fraction_claim(text, labels, base_label, improvement=0.2):
+    def evaluate(runs, source):
+        if any(runs.get(label) is None or runs[label].log is None for label in labels):
+            return None
+        base = _mean_tracking(runs[base_label])
+        best = min(_mean_tracking(runs[label]) for label in labels)
+        return verdicts.less((1 - improvement) * base, best + 1e-15)
+
+    def found(runs):
+        return "; ".join("%s: mean RMS over the 12 joints %s, %s" % (
+            label, _deg(_mean_tracking(runs[label])) if runs.get(label) and runs[label].log else "n/a",
+            _outcome(runs.get(label))) for label in labels)
+    return Claim(text, "no speed fraction lowers the mean RMS tracking error over the joints by more than %d %% "
+                 "from the standard walk's (%s)" % (round(improvement * 100), base_label), evaluate, found,
+                 sources=None)
+
+
+class Figure:
+    """One figure of the paper: its runs [(label, walk overrides)], how to plot them, the claims.
+    kind: "margin", "margin_normalized", "timing", "tracking:JOINT". timing: the runs measure
+    controller time, so they run one at a time after the others."""
+
+    def __init__(self, number, title, kind, runs, claims, timing=False, note=""):
+        self.number, self.title, self.kind, self.runs, self.claims = number, title, kind, runs, claims
+        self.timing, self.note = timing, note
+
+    @property
+    def file(self):
+        return "fig%s.png" % self.number
+
+
+def _cm(value):
+    return "%g cm" % round(value * 100, 4)
+
+
+def _mm_label(value):
+    return "%g mm" % round(value * 1000, 4)
+
+
+def figures(base):
+    """The figures of §4.3-4.5 for the standard walk base (flag name -> value, see reproduce)."""
+    total = base["ts"] + base["td"]
+    ratios = [0.0, 0.25, 0.5, 1.0]
+    ratio_runs = [("td/ts %g" % r, {"ts": total / (1 + r), "td": r * total / (1 + r)}) for r in ratios]
+    totals = [9.0, 11.25, 15.0]
+    total_runs = [("%g s" % t, {"ts": t / 1.5, "td": t / 3.0}) for t in totals]
+    sx = [0.025, 0.035, 0.045]
+    sy = [0.05, 0.055, 0.06]
+    y_off = [0.014, 0.015, 0.016]
+    zc = [0.29, 0.30, 0.31]
+    zm = [0.05, 0.0625, 0.075]
+    fractions = [0.25, 0.5, 0.75, 1.0]
+    noise = {"fsr-noise": FIGURE10_FSR_NOISE_N}
+    standard = "standard walk"
+    tracking_note = "Standard walk; error = commanded (the IK targets the controller sends) - measured angle."
+    return [
+        Figure("10", "Stability margin, filtered and unfiltered CoP", "margin",
+               [("filtered", dict(noise, **{"fsr-filter": True})), ("unfiltered", dict(noise, **{"fsr-filter": False}))],
+               [_mean_higher_claim("Giving zero weight to sensors not on the ground (filtered) shows higher "
+                                   "stability overall", "filtered", "unfiltered"),
+                _error_claim("The filtered results are likely closer to the truth", "filtered", "unfiltered")],
+               note="Both runs with FSR noise of standard deviation %g N, so that sensors in the air read a "
+                    "small non-zero force as the NAO's do." % FIGURE10_FSR_NOISE_N),
+        Figure("11", "Stability margin, thresholds z_eps 1 cm and 1 mm", "margin",
+               [("z_eps 1 cm", {"z-eps": 0.01}), ("z_eps 1 mm", {"z-eps": 0.001})],
+               [_spike_claim("1 mm gives an implausibly large margin spike", "z_eps 1 mm", "z_eps 1 cm"),
+                _error_claim("1 cm is the more reasonable threshold", "z_eps 1 cm", "z_eps 1 mm")]),
+        Figure("12", "Stability margin, reference and sensor angles", "margin",
+               [("reference angles", {"angles": "reference"}), ("sensor angles", {"angles": "sensor"})],
+               [_no_difference_claim("No obvious difference between reference and sensor angles",
+                                     "reference angles", "sensor angles")]),
+        Figure("13", "Stability margin for td/ts ratios at a constant step time of %g s" % total, "margin",
+               ratio_runs,
+               [least_claim("Without double support (td/ts 0) the walk is the least stable (the NAO usually fell "
+                            "at the start of the final step)", "td/ts 0", [label for label, _ in ratio_runs]),
+                similar_claim("With a double-support phase the walk is stable and hardly depends on its length",
+                              [label for label, _ in ratio_runs[1:]])]),
+        Figure("14", "Stability margin vs normalized time for total step times 9, 11.25, 15 s (td/ts 0.5)",
+               "margin_normalized", total_runs,
+               [least_claim("9 s per step is the least stable (unstable at the start of the last step)", "9 s",
+                            [label for label, _ in total_runs]),
+                similar_claim("11.25 s and 15 s differ little and are stable", ["11.25 s", "15 s"])]),
+        Figure("15", "Stability margin for sx 2.5, 3.5, 4.5 cm", "margin",
+               [(_cm(v), {"sx": v}) for v in sx],
+               [least_claim("sx 4.5 cm gives the lowest margin", _cm(0.045), [_cm(v) for v in sx]),
+                most_claim("sx 3.5 cm is the most stable overall", _cm(0.035), [_cm(v) for v in sx])]),
+        Figure("16", "Stability margin for sy 5, 5.5, 6 cm", "margin",
+               [(_cm(v), {"sy": v}) for v in sy],
+               [ordered_claim("Most to least stable: sy 5 cm, 5.5 cm, 6 cm", [_cm(v) for v in sy])]),
+        Figure("17", "Stability margin for y_off 12 (below the paper's range), 14, 15, 16 mm", "margin",
+               [(_mm_label(v), {"y-off": v}) for v in [0.012] + y_off],
+               [falls_claim("y_off 14, 15 and 16 mm do not fall", [_mm_label(v) for v in y_off], False),
+                ordered_claim("Most to least stable: y_off 16 mm, 15 mm, 14 mm", [_mm_label(v) for v in reversed(y_off)]),
+                falls_claim("Below 14 mm the NAO fell during almost every step (here 12 mm)", [_mm_label(0.012)],
+                            True)]),
+        Figure("18", "Stability margin for zc 29, 30, 31 cm (and 32 cm, above the paper's range)", "margin",
+               [(_cm(v), {"zc": v}) for v in zc + [0.32]],
+               [least_claim("zc 31 cm has unstable moments with margins near zero", _cm(0.31), [_cm(v) for v in zc],
+                            name="min"),
+                similar_claim("zc 29 and 30 cm are very similar and stable", [_cm(0.29), _cm(0.30)]),
+                rejected_claim("Above 31 cm the IK finds no joint angles (here 32 cm)", _cm(0.32))]),
+        Figure("19", "Stability margin for zm 5, 6.25, 7.5 cm", "margin",
+               [(_cm(v), {"zm": v}) for v in zm],
+               [similar_claim("Only small differences between the settings", [_cm(v) for v in zm]),
+                least_claim("Where the margin dips, zm 7.5 cm becomes unstable", _cm(0.075), [_cm(v) for v in zm],
+                            name="min")]),
+        Figure("20", "Controller time per cycle, Newton-Raphson and Levenberg-Marquardt (no measurement)",
+               "timing", [("NR", {"ik": "nr", "measure": False}), ("LM", {"ik": "lm", "measure": False})],
+               [_faster_claim("Levenberg-Marquardt is significantly faster than Newton-Raphson in all iterations",
+                              "LM", "NR"),
+                _budget_claim("Both are fast enough for real time in most iterations", ["LM", "NR"], "within_budget",
+                              ">= 95 % of the cycles of each take < 20 ms"),
+                _budget_claim("Levenberg-Marquardt stays within 20 ms in every iteration", ["LM"], "max",
+                              "the longest LM cycle < 20 ms")], timing=True),
+        Figure("21", "Controller time per cycle with and without measuring the margin (LM)", "timing",
+               [("LM, measuring", {"ik": "lm", "measure": True}), ("LM, not measuring", {"ik": "lm", "measure": False})],
+               [_measurement_cost_claim("Measurement takes a relatively small, constant time", "LM, measuring",
+                                        "LM, not measuring"),
+                _budget_claim("With measurement the controller meets 20 ms even in exceptional cycles",
+                              ["LM, measuring"], "max", "the longest cycle with measurement < 20 ms")], timing=True),
+        Figure("22", "Tracking error of the moving foot's AnklePitch", "tracking:" + SWING_ANKLE,
+               [(standard, {})],
+               [_tracking_order_claim("The moving foot's ankle has a rather high tracking error, HipYawPitch a "
+                                      "smaller but significant one, the other hip joint a much smaller one",
+                                      standard)], note=tracking_note),
+        Figure("23", "Tracking error of HipYawPitch", "tracking:" + HIP_YAW_PITCH, [(standard, {})], [],
+               note=tracking_note),
+        Figure("24", "Tracking error of a hip joint (LHipRoll; the paper does not name it)", "tracking:" + HIP_JOINT,
+               [(standard, {})] + [("speed fraction %g" % f, {"speed-fraction": f}) for f in fractions],
+               [_speed_fraction_claim("No speed fraction gives a significantly lower mean tracking error across "
+                                      "all joints", ["speed fraction %g" % f for f in fractions], standard)],
+               note=tracking_note + " The speed-fraction runs check the last claim of §4.5."),
+    ]
