@@ -25,9 +25,11 @@ def test_td_ts_ratios_keep_the_step_time_and_totals_keep_the_ratio():
     for _, overrides in by_number["13"].runs:
         assert overrides["ts"] + overrides["td"] == pytest.approx(BASE["ts"] + BASE["td"])
     assert [o["td"] / o["ts"] for _, o in by_number["13"].runs] == pytest.approx([0, 0.25, 0.5, 1.0])
-    for _, overrides in by_number["14"].runs:
+    paper_totals = by_number["14"].runs[:3]
+    for _, overrides in paper_totals:
         assert overrides["td"] / overrides["ts"] == pytest.approx(0.5)
-    assert [o["ts"] + o["td"] for _, o in by_number["14"].runs] == pytest.approx([9, 11.25, 15])
+    assert [o["ts"] + o["td"] for _, o in paper_totals] == pytest.approx([9, 11.25, 15])
+    assert by_number["14"].runs[3] == ("2.25 s (standard walk)", {})
 
 
 def test_runs_equal_to_the_standard_walk_are_planned_once():

@@ -377,6 +377,7 @@ def figures(base):
     ratio_runs = [("td/ts %g" % r, {"ts": total / (1 + r), "td": r * total / (1 + r)}) for r in ratios]
     totals = [9.0, 11.25, 15.0]
     total_runs = [("%g s" % t, {"ts": t / 1.5, "td": t / 3.0}) for t in totals]
+    standard_total = ("%g s (standard walk)" % total, {})
     sx = [0.025, 0.035, 0.045]
     sy = [0.05, 0.055, 0.06]
     y_off = [0.014, 0.015, 0.016]
@@ -409,10 +410,12 @@ def figures(base):
                 similar_claim("With a double-support phase the walk is stable and hardly depends on its length",
                               [label for label, _ in ratio_runs[1:]])]),
         Figure("14", "Stability margin vs normalized time for total step times 9, 11.25, 15 s (td/ts 0.5)",
-               "margin_normalized", total_runs,
+               "margin_normalized", total_runs + [standard_total],
                [least_claim("9 s per step is the least stable (unstable at the start of the last step)", "9 s",
                             [label for label, _ in total_runs]),
-                similar_claim("11.25 s and 15 s differ little and are stable", ["11.25 s", "15 s"])]),
+                similar_claim("11.25 s and 15 s differ little and are stable", ["11.25 s", "15 s"])],
+               note="The standard walk's own step time (%g s) is drawn too; the rules use only the paper's three."
+                    % total),
         Figure("15", "Stability margin for sx 2.5, 3.5, 4.5 cm", "margin",
                [(_cm(v), {"sx": v}) for v in sx],
                [least_claim("sx 4.5 cm gives the lowest margin", _cm(0.045), [_cm(v) for v in sx]),
