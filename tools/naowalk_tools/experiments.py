@@ -53,11 +53,11 @@ def _tracking_rms(log):
     return {name: analysis.rms(analysis.tracking_errors(log, name)[1][walking]) for name in names}
 
 
-def _mm(value):
+def mm(value):
     return "n/a" if value is None or math.isnan(value) else "%.1f mm" % (value * 1e3)
 
 
-def _outcome(run):
+def outcome(run):
     if run is None:
         return "not run"
     if run.log is None:
@@ -75,10 +75,10 @@ def describe_margins(runs, labels, name="p5"):
     for label in labels:
         run = runs.get(label)
         if run is None or run.log is None:
-            parts.append("%s: %s" % (label, _outcome(run)))
+            parts.append("%s: %s" % (label, outcome(run)))
             continue
-        parts.append("%s: %s %s (ground truth %s), %s" % (label, name, _mm(run.stat(MEASURED, name)),
-                                                          _mm(run.stat(GROUND_TRUTH, name)), _outcome(run)))
+        parts.append("%s: %s %s (ground truth %s), %s" % (label, name, mm(run.stat(MEASURED, name)),
+                                                          mm(run.stat(GROUND_TRUTH, name)), outcome(run)))
     return "; ".join(parts)
 
 
@@ -144,7 +144,7 @@ def _fall_verdict(runs, labels, want_fall):
 def falls_claim(text, labels, want_fall):
     return Claim(text, "%s %s" % (", ".join(labels), "fell" if want_fall else "did not fall"),
                  lambda runs, source: _fall_verdict(runs, labels, want_fall),
-                 lambda runs: "; ".join("%s: %s" % (label, _outcome(runs.get(label))) for label in labels),
+                 lambda runs: "; ".join("%s: %s" % (label, outcome(runs.get(label))) for label in labels),
                  sources=None)
 
 
@@ -156,7 +156,7 @@ def _rejected(runs, label):
 def rejected_claim(text, label):
     return Claim(text, "naowalk walk rejects %s as bad input (exit code 2: unreachable plan)" % label,
                  lambda runs, source: _rejected(runs, label),
-                 lambda runs: "%s: %s" % (label, _outcome(runs.get(label))), sources=None)
+                 lambda runs: "%s: %s" % (label, outcome(runs.get(label))), sources=None)
 
 
 # --- Figures 10-12: the measurement procedure (§4.3) ---
@@ -180,7 +180,7 @@ def _error_claim(text, better, worse):
         return verdicts.less(runs[better].stats["error"]["rms"], runs[worse].stats["error"]["rms"])
 
     def found(runs):
-        return "; ".join("%s: RMS(measured - ground truth) %s" % (label, _mm(runs[label].stats["error"]["rms"])
+        return "; ".join("%s: RMS(measured - ground truth) %s" % (label, mm(runs[label].stats["error"]["rms"])
                                                                    if runs.get(label) and runs[label].log else "n/a")
                          for label in (better, worse))
     return Claim(text, "RMS(measured - ground-truth margin) of %s < that of %s" % (better, worse),
@@ -209,10 +209,10 @@ def _spike_claim(text, spiky, calm):
         for label in (spiky, calm):
             run = runs.get(label)
             if run is None or run.log is None:
-                parts.append("%s: %s" % (label, _outcome(run)))
+                parts.append("%s: %s" % (label, outcome(run)))
             else:
                 parts.append("%s: max margin %s, largest overestimate of the true margin %s"
-                             % (label, _mm(run.stat(MEASURED, "max")), _mm(run.stats["error"]["max_over"])))
+                             % (label, mm(run.stat(MEASURED, "max")), mm(run.stats["error"]["max_over"])))
         return "; ".join(parts)
     return Claim(text, "measured: max margin of %s > that of %s; ground truth: its largest overestimate "
                  "(measured - true margin) is larger too" % (spiky, calm), evaluate, found)
@@ -227,10 +227,10 @@ def _no_difference_claim(text, a, b, fraction=0.1):
 
     def found(runs):
         if any(runs.get(label) is None or runs[label].log is None for label in (a, b)):
-            return "; ".join("%s: %s" % (label, _outcome(runs.get(label))) for label in (a, b))
+            return "; ".join("%s: %s" % (label, outcome(runs.get(label))) for label in (a, b))
         return ("RMS difference of the measured margins %s (mean margin %s); RMS error vs ground truth: "
-                "%s %s, %s %s" % (_mm(_rms_difference(runs[a], runs[b])), _mm(runs[a].stat(MEASURED, "mean")),
-                                  a, _mm(runs[a].stats["error"]["rms"]), b, _mm(runs[b].stats["error"]["rms"])))
+                "%s %s, %s %s" % (mm(_rms_difference(runs[a], runs[b])), mm(runs[a].stat(MEASURED, "mean")),
+                                  a, mm(runs[a].stats["error"]["rms"]), b, mm(runs[b].stats["error"]["rms"])))
     return Claim(text, "RMS difference of the two measured margins < %d %% of the mean margin of %s"
                  % (round(fraction * 100), a), evaluate, found, sources=(MEASURED,))
 
@@ -242,7 +242,7 @@ def _timing_found(runs, labels):
     for label in labels:
         run = runs.get(label)
         if run is None or run.log is None:
-            parts.append("%s: %s" % (label, _outcome(run)))
+            parts.append("%s: %s" % (label, outcome(run)))
             continue
         cycle = run.timing["cycle"]
         parts.append("%s: cycle median %.1f us, p99 %.1f us, max %.1f us, %.1f %% within 20 ms, measurement "
@@ -319,7 +319,7 @@ def _tracking_order_claim(text, label):
     def found(runs):
         run = runs.get(label)
         if run is None or run.log is None:
-            return "%s: %s" % (label, _outcome(run))
+            return "%s: %s" % (label, outcome(run))
         return "RMS(commanded - measured) over the walk: " + ", ".join(
             "%s %s" % (joint, _deg(run.tracking.get(joint, float("nan")))) for joint in joints)
     return Claim(text, "RMS tracking error: moving-foot AnklePitch > HipYawPitch > LHipRoll", evaluate, found,
@@ -342,7 +342,7 @@ def _speed_fraction_claim(text, labels, base_label, improvement=0.2):
     def found(runs):
         return "; ".join("%s: mean RMS over the 12 joints %s, %s" % (
             label, _deg(_mean_tracking(runs[label])) if runs.get(label) and runs[label].log else "n/a",
-            _outcome(runs.get(label))) for label in labels)
+            outcome(runs.get(label))) for label in labels)
     return Claim(text, "no speed fraction lowers the mean RMS tracking error over the joints by more than %d %% "
                  "from the standard walk's (%s)" % (round(improvement * 100), base_label), evaluate, found,
                  sources=None)

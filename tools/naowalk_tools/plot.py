@@ -3,7 +3,7 @@ path, tracking errors, controller time) and optionally a CSV of every channel.""
 import argparse
 import os
 
-from . import csv_export, logreader, plots
+from . import analysis, csv_export, logreader, plots
 from .errors import ToolError, run_main
 
 PROGRAM = "tools/plot"
@@ -35,9 +35,9 @@ def main(argv):
             try:
                 if name.startswith("swing:"):
                     for side in "LR":
-                        plots.analysis.joint_index(log, side + name[len("swing:"):])
+                        analysis.joint_index(log, side + name[len("swing:"):])
                 else:
-                    plots.analysis.joint_index(log, name)
+                    analysis.joint_index(log, name)
             except KeyError as error:
                 raise ToolError("--joint %s: %s" % (name, error.args[0])) from None
         joints = [(name, name) for name in args.joint]

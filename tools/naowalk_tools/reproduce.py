@@ -141,7 +141,7 @@ def _plot_figure(figure, runs, path):
     if not logged:
         return False
     title = "Figure %s: %s" % (figure.number, figure.title)
-    labelled = [("%s (%s)" % (label, experiments._outcome(runs[label])), log) for label, log in logged]
+    labelled = [("%s (%s)" % (label, experiments.outcome(runs[label])), log) for label, log in logged]
     if figure.kind == "margin":
         plots.plot_margin_overlay(labelled, path, title)
     elif figure.kind == "margin_normalized":
@@ -171,11 +171,11 @@ def _runs_table(figure, runs, plan):
         summary = run.result.summary or {}
         steps = "%s/%s" % (summary.get("steps_completed", "-"), summary.get("steps_planned", "-"))
         if run.log is None:
-            lines.append("| %s | `%s` | %s | %s | | | |" % (_cell(label), name, _cell(experiments._outcome(run)), steps))
+            lines.append("| %s | `%s` | %s | %s | | | |" % (_cell(label), name, _cell(experiments.outcome(run)), steps))
             continue
-        mm = experiments._mm
+        mm = experiments.mm
         lines.append("| %s | `%s` | %s | %s | %s / %s / %s | %s / %s | %s |" % (
-            _cell(label), name, _cell(experiments._outcome(run)), steps, mm(run.stat("measured", "p5")),
+            _cell(label), name, _cell(experiments.outcome(run)), steps, mm(run.stat("measured", "p5")),
             mm(run.stat("measured", "min")), mm(run.stat("measured", "mean")), mm(run.stat("ground_truth", "p5")),
             mm(run.stat("ground_truth", "min")), mm(run.stats["error"]["rms"])))
     return lines
@@ -245,9 +245,9 @@ def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, b
             continue
         error = run.stats["error"]
         lines.append("| `%s` | %s | %s | %s | %s | %s | %s |" % (
-            name, _cell(_changed(plan, name)), _cell(experiments._outcome(run)), experiments._mm(error["rms"]),
-            experiments._mm(error["mean"]), experiments._mm(error["max_over"]),
-            experiments._mm(analysis.cop_error_rms(run.log))))
+            name, _cell(_changed(plan, name)), _cell(experiments.outcome(run)), experiments.mm(error["rms"]),
+            experiments.mm(error["mean"]), experiments.mm(error["max_over"]),
+            experiments.mm(analysis.cop_error_rms(run.log))))
     lines += ["", "Every run's log, summary and command line are in `runs/<run>/`; `runs.csv` has one row per run.", ""]
     with open(path, "w") as stream:
         stream.write("\n".join(lines))

@@ -106,9 +106,8 @@ def main(argv):
     for (lead, result, log) in rows:
         stats = summaries.log_columns(log) if log is not None else {}
         margin = stats.get("margin_p5_m")
-        print("%s=%-10s %-18s margin p5 %s" % (name, lead[1], result.outcome,
-                                             "%.1f mm" % (margin * 1e3) if margin == margin and margin is not None
-                                             else "-"))
+        shown = "%.1f mm" % (margin * 1e3) if margin is not None and margin == margin else "-"
+        print("%s=%-10s %-18s margin p5 %s" % (name, lead[1], result.outcome, shown))
     print("%s: wrote %s%s" % (PROGRAM, csv_path, " and " + plot_path if overlay else ""))
     return 0 if all(result.exit_code in (0, 1) for result in results) else 1
 
