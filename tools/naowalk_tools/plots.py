@@ -61,6 +61,12 @@ def plot_cop(log, path, polygon_every=10):
                     label="area of support (every %d cycles)" % polygon_every if n == 0 else None)
     ax.plot(cop[:, 0], cop[:, 1], lw=1.2, color="tab:blue", label="CoP measured")
     ax.plot(cop_gt[:, 0], cop_gt[:, 1], lw=1.0, ls="--", color="tab:red", label="CoP ground truth")
+    if len(log.state):
+        torso = log.state.array("p_W_torso")
+        ax.plot(torso[:, 0], torso[:, 1], lw=0.8, ls=":", color="0.4", label="torso ground track")
+    if not len(cop):
+        ax.text(0.5, 0.5, "no CoP in this log (measurement off or no contact)", transform=ax.transAxes,
+                ha="center", va="center")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("world x [m]")
     ax.set_ylabel("world y [m]")
