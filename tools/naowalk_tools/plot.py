@@ -10,7 +10,8 @@ PROGRAM = "tools/plot"
 
 
 def parse_args(argv):
-    parser = argparse.ArgumentParser(prog=PROGRAM, description=__doc__.split(":")[1].strip())
+    parser = argparse.ArgumentParser(prog=PROGRAM, description="Plots of one walk log (margin, CoP path, "
+                                     "tracking errors, controller time), optionally a CSV of every channel.")
     parser.add_argument("log", help="naowalk LCM log, e.g. out/walk.lcmlog")
     parser.add_argument("--out", default=None,
                         help="output folder (default: <log name without .lcmlog>_plots beside the log)")
