@@ -1,0 +1,20 @@
+naowalk_module_test(render
+  SOURCES
+    bitmap_font_test.cpp
+    camera_test.cpp
+    colour_test.cpp
+    frame_dir_writer_test.cpp
+    image_test.cpp
+    mesh_loader_test.cpp
+    offscreen_renderer_test.cpp
+    png_writer_test.cpp
+    render_options_test.cpp
+    robot_scene_test.cpp
+    scene_validation_test.cpp
+    triangle_mesh_test.cpp
+    video_writer_test.cpp
+    walk_frame_test.cpp
+    walk_video_test.cpp
+  DEPS naowalk_render)
+# The NAO model of the source tree for the robot scenes.
+target_compile_definitions(test_render PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
