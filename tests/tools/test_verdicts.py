@@ -24,6 +24,13 @@ def test_ties_do_not_count_as_an_order():
     scores = {"a": verdicts.score(False, 0.02), "b": verdicts.score(False, 0.02)}
     assert verdicts.is_least_stable(scores, "a") is False
     assert verdicts.is_ordered(scores, ["a", "b"]) is False
+    close = {"a": verdicts.score(False, 0.0200), "b": verdicts.score(False, 0.0204)}
+    assert verdicts.is_least_stable(close, "a") is True
+    assert verdicts.is_least_stable(close, "a", tolerance=5e-4) is False
+    assert verdicts.is_most_stable(close, "b", tolerance=3e-4) is True
+    # A fall ranks lowest whatever the tolerance.
+    fell = {"a": verdicts.score(True, 0.03), "b": verdicts.score(False, 0.0301)}
+    assert verdicts.is_least_stable(fell, "a", tolerance=0.01) is True
 
 
 def test_order():

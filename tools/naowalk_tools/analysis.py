@@ -8,6 +8,7 @@ STATUS_NO_CONTACT = 3
 FOOT_LEFT = 0
 PHASE_SINGLE_SUPPORT = 2
 BUDGET_US = 20000.0  # the NAO's 20 ms controller cycle (paper §4.5)
+NEAR_EDGE_M = 0.001  # a margin below this is "near the edge" of the area of support
 
 
 def quaternion_to_matrix(q):
@@ -59,15 +60,17 @@ def margins(log):
 def _stats(values):
     values = values[np.isfinite(values)]
     if not len(values):
-        return {"n": 0, "min": np.nan, "p5": np.nan, "mean": np.nan, "max": np.nan}
+        return {"n": 0, "min": np.nan, "p5": np.nan, "mean": np.nan, "max": np.nan, "near_edge": np.nan}
     return {"n": int(len(values)), "min": float(values.min()), "p5": float(np.percentile(values, 5)),
-            "mean": float(values.mean()), "max": float(values.max())}
+            "mean": float(values.mean()), "max": float(values.max()),
+            "near_edge": float(np.mean(values < NEAR_EDGE_M))}
 
 
 def margin_stats(log):
-    """Statistics over the walking cycles: {"measured": {n, min, p5, mean, max},
+    """Statistics over the walking cycles: {"measured": {n, min, p5, mean, max, near_edge},
     "ground_truth": {...}, "error": {n, rms, mean, max_over}} with error = measured - ground truth
-    (max_over: the largest overestimate of the margin), all in m."""
+    (max_over: the largest overestimate of the margin), all in m except near_edge, the fraction of
+    cycles with a margin below NEAR_EDGE_M."""
     _, margin, margin_gt = margins(log)
     walking = walking_mask(log)
     measured, truth = margin[walking], margin_gt[walking]

@@ -3,8 +3,9 @@ the paper's findings as rules evaluated on the runs (verdicts.py).
 
 Every run is the standard walk (naowalk walk's defaults, read back from the baseline run's
 NAOWALK_PARAMS) with a few parameters changed. Margin statistics are taken over the walking
-cycles (0 <= step < steps) of each log; "p5" is the 5th percentile, robust to single-cycle
-spikes, "min" the smallest value."""
+cycles (0 <= step < steps) of each log; each rule names the statistic it ranks by (STATISTICS):
+the mean margin for findings about overall stability, the 5th percentile, the smallest margin
+or the share of cycles near the edge for findings about unstable moments."""
 import math
 
 import numpy as np
@@ -21,6 +22,17 @@ FIGURE10_FSR_NOISE_N = 0.5
 SWING_ANKLE, HIP_YAW_PITCH, HIP_JOINT = "swing:AnklePitch", "LHipYawPitch", "LHipRoll"
 
 
+# The statistics the rules rank runs by, as the report names them, and the difference below
+# which two runs tie (0.5 mm of margin; 0.5 percentage points of cycles).
+STATISTICS = {
+    "mean": "mean margin",
+    "p5": "5th-percentile margin",
+    "min": "smallest margin",
+    "near_edge": "share of cycles with a margin below 1 mm",
+}
+TOLERANCE = {"mean": 5e-4, "p5": 5e-4, "min": 5e-4, "near_edge": 0.005}
+
+
 class RunData:
     """One run of the reproduction with what the rules need: outcome, log, margin statistics
     (analysis.margin_stats), timing statistics, tracking RMS per joint over the walking cycles."""
@@ -34,11 +46,17 @@ class RunData:
         self.tracking = _tracking_rms(log) if log is not None else {}
 
     def stat(self, source, name):
-        """Margin statistic name (min, p5, mean, max) of source (measured, ground_truth), m."""
+        """Margin statistic name (STATISTICS) of source (measured, ground_truth): m, or a fraction
+        for near_edge."""
         return self.stats[source][name] if self.stats is not None else float("nan")
 
-    def score(self, source, name="p5"):
-        return verdicts.score(self.fell, self.stat(source, name)) if self.log is not None else None
+    def score(self, source, name):
+        """Stability score of the run by statistic name (verdicts.score); more cycles near the
+        edge rank lower."""
+        if self.log is None:
+            return None
+        value = self.stat(source, name)
+        return verdicts.score(self.fell, -value if name == "near_edge" else value)
 
 
 def _tracking_rms(log):
@@ -54,7 +72,15 @@ def _tracking_rms(log):
 
 
 def mm(value):
-    return "n/a" if value is None or math.isnan(value) else "%.1f mm" % (value * 1e3)
+    """value (m) as "12.3 mm" ("n/a" if missing; no "-0.0")."""
+    return "n/a" if value is None or math.isnan(value) else "%.1f mm" % (round(value * 1e3, 1) + 0.0)
+
+
+def stat_text(value, name):
+    """A statistic as the report shows it: a percentage for near_edge, else mm."""
+    if name == "near_edge":
+        return "n/a" if value is None or math.isnan(value) else "%.1f %%" % (100 * value)
+    return mm(value)
 
 
 def outcome(run):
@@ -69,17 +95,17 @@ def outcome(run):
     return "walked"
 
 
-def describe_margins(runs, labels, name="p5"):
-    """'label: p5 X mm (ground truth Y mm), walked; ...' for the labels."""
+def describe_margins(runs, labels, name):
+    """'label: X (ground truth Y), walked; ...' of statistic name for the labels."""
     parts = []
     for label in labels:
         run = runs.get(label)
         if run is None or run.log is None:
             parts.append("%s: %s" % (label, outcome(run)))
             continue
-        parts.append("%s: %s %s (ground truth %s), %s" % (label, name, mm(run.stat(MEASURED, name)),
-                                                          mm(run.stat(GROUND_TRUTH, name)), outcome(run)))
-    return "; ".join(parts)
+        parts.append("%s: %s (ground truth %s), %s" % (label, stat_text(run.stat(MEASURED, name), name),
+                                                       stat_text(run.stat(GROUND_TRUTH, name), name), outcome(run)))
+    return STATISTICS[name] + ": " + "; ".join(parts)
 
 
 class Claim:
@@ -99,25 +125,36 @@ class Claim:
                 for source in (MEASURED, GROUND_TRUTH)}
 
 
-def _scores(runs, labels, source, name="p5"):
+def _scores(runs, labels, source, name):
     return {label: runs[label].score(source, name) if runs.get(label) is not None else None for label in labels}
 
 
-def least_claim(text, label, labels, name="p5"):
-    return Claim(text, "%s of %s is the lowest of %s (a fall ranks lowest)" % (name, label, ", ".join(labels)),
-                 lambda runs, source: verdicts.is_least_stable(_scores(runs, labels, source, name), label),
+def _ranking(name):
+    """How a rule ranks: '<statistic> (ties within X; a fall ranks lowest)'."""
+    tie = ("%g percentage points" % (TOLERANCE[name] * 100) if name == "near_edge"
+           else "%g mm" % (TOLERANCE[name] * 1e3))
+    more = "; more such cycles rank lower" if name == "near_edge" else ""
+    return "%s (a difference within %s is a tie%s; a fall ranks lowest)" % (STATISTICS[name], tie, more)
+
+
+def least_claim(text, label, labels, name):
+    return Claim(text, "%s is the least stable of %s by %s" % (label, ", ".join(labels), _ranking(name)),
+                 lambda runs, source: verdicts.is_least_stable(_scores(runs, labels, source, name), label,
+                                                               TOLERANCE[name]),
                  lambda runs: describe_margins(runs, labels, name))
 
 
-def most_claim(text, label, labels, name="p5"):
-    return Claim(text, "%s of %s is the highest of %s (a fall ranks lowest)" % (name, label, ", ".join(labels)),
-                 lambda runs, source: verdicts.is_most_stable(_scores(runs, labels, source, name), label),
+def most_claim(text, label, labels, name):
+    return Claim(text, "%s is the most stable of %s by %s" % (label, ", ".join(labels), _ranking(name)),
+                 lambda runs, source: verdicts.is_most_stable(_scores(runs, labels, source, name), label,
+                                                              TOLERANCE[name]),
                  lambda runs: describe_margins(runs, labels, name))
 
 
-def ordered_claim(text, labels, name="p5"):
-    return Claim(text, "%s decreases strictly along %s (a fall ranks lowest)" % (name, " > ".join(labels)),
-                 lambda runs, source: verdicts.is_ordered(_scores(runs, labels, source, name), labels),
+def ordered_claim(text, labels, name):
+    return Claim(text, "stability decreases along %s by %s" % (" > ".join(labels), _ranking(name)),
+                 lambda runs, source: verdicts.is_ordered(_scores(runs, labels, source, name), labels,
+                                                          TOLERANCE[name]),
                  lambda runs: describe_margins(runs, labels, name))
 
 
@@ -125,14 +162,14 @@ def _similar(runs, labels, source):
     if any(runs.get(label) is None or runs[label].log is None for label in labels):
         return None
     return verdicts.all_true(not any(runs[label].fell for label in labels),
-                             verdicts.are_similar(runs[label].stat(source, "p5") for label in labels))
+                             verdicts.are_similar(runs[label].stat(source, "mean") for label in labels))
 
 
 def similar_claim(text, labels):
-    return Claim(text, "none of %s fell and their p5 spread is <= %d %% of their mean"
+    return Claim(text, "none of %s fell and the spread of their mean margins is <= %d %% of their average"
                  % (", ".join(labels), round(verdicts.SIMILAR_FRACTION * 100)),
                  lambda runs, source: _similar(runs, labels, source),
-                 lambda runs: describe_margins(runs, labels))
+                 lambda runs: describe_margins(runs, labels, "mean"))
 
 
 def _fall_verdict(runs, labels, want_fall):
@@ -344,7 +381,7 @@ def _speed_fraction_claim(text, labels, base_label, improvement=0.2):
             label, _deg(_mean_tracking(runs[label])) if runs.get(label) and runs[label].log else "n/a",
             outcome(runs.get(label))) for label in labels)
     return Claim(text, "no speed fraction lowers the mean RMS tracking error over the joints by more than %d %% "
-                 "from the standard walk's (%s)" % (round(improvement * 100), base_label), evaluate, found,
+                 "from the %s's" % (round(improvement * 100), base_label), evaluate, found,
                  sources=None)
 
 
@@ -406,40 +443,41 @@ def figures(base):
         Figure("13", "Stability margin for td/ts ratios at a constant step time of %g s" % total, "margin",
                ratio_runs,
                [least_claim("Without double support (td/ts 0) the walk is the least stable (the NAO usually fell "
-                            "at the start of the final step)", "td/ts 0", [label for label, _ in ratio_runs]),
+                            "at the start of the final step)", "td/ts 0", [label for label, _ in ratio_runs], "p5"),
                 similar_claim("With a double-support phase the walk is stable and hardly depends on its length",
                               [label for label, _ in ratio_runs[1:]])]),
         Figure("14", "Stability margin vs normalized time for total step times 9, 11.25, 15 s (td/ts 0.5)",
                "margin_normalized", total_runs + [standard_total],
                [least_claim("9 s per step is the least stable (unstable at the start of the last step)", "9 s",
-                            [label for label, _ in total_runs]),
+                            [label for label, _ in total_runs], "p5"),
                 similar_claim("11.25 s and 15 s differ little and are stable", ["11.25 s", "15 s"])],
                note="The standard walk's own step time (%g s) is drawn too; the rules use only the paper's three."
                     % total),
         Figure("15", "Stability margin for sx 2.5, 3.5, 4.5 cm", "margin",
                [(_cm(v), {"sx": v}) for v in sx],
-               [least_claim("sx 4.5 cm gives the lowest margin", _cm(0.045), [_cm(v) for v in sx]),
-                most_claim("sx 3.5 cm is the most stable overall", _cm(0.035), [_cm(v) for v in sx])]),
+               [least_claim("sx 4.5 cm gives the lowest margin", _cm(0.045), [_cm(v) for v in sx], "mean"),
+                most_claim("sx 3.5 cm is the most stable overall", _cm(0.035), [_cm(v) for v in sx], "mean")]),
         Figure("16", "Stability margin for sy 5, 5.5, 6 cm", "margin",
                [(_cm(v), {"sy": v}) for v in sy],
-               [ordered_claim("Most to least stable: sy 5 cm, 5.5 cm, 6 cm", [_cm(v) for v in sy])]),
+               [ordered_claim("Most to least stable: sy 5 cm, 5.5 cm, 6 cm", [_cm(v) for v in sy], "mean")]),
         Figure("17", "Stability margin for y_off 12 (below the paper's range), 14, 15, 16 mm", "margin",
                [(_mm_label(v), {"y-off": v}) for v in [0.012] + y_off],
                [falls_claim("y_off 14, 15 and 16 mm do not fall", [_mm_label(v) for v in y_off], False),
-                ordered_claim("Most to least stable: y_off 16 mm, 15 mm, 14 mm", [_mm_label(v) for v in reversed(y_off)]),
+                ordered_claim("Most to least stable: y_off 16 mm, 15 mm, 14 mm", [_mm_label(v) for v in reversed(y_off)],
+                              "mean"),
                 falls_claim("Below 14 mm the NAO fell during almost every step (here 12 mm)", [_mm_label(0.012)],
                             True)]),
         Figure("18", "Stability margin for zc 29, 30, 31 cm (and 32 cm, above the paper's range)", "margin",
                [(_cm(v), {"zc": v}) for v in zc + [0.32]],
                [least_claim("zc 31 cm has unstable moments with margins near zero", _cm(0.31), [_cm(v) for v in zc],
-                            name="min"),
+                            "near_edge"),
                 similar_claim("zc 29 and 30 cm are very similar and stable", [_cm(0.29), _cm(0.30)]),
                 rejected_claim("Above 31 cm the IK finds no joint angles (here 32 cm)", _cm(0.32))]),
         Figure("19", "Stability margin for zm 5, 6.25, 7.5 cm", "margin",
                [(_cm(v), {"zm": v}) for v in zm],
                [similar_claim("Only small differences between the settings", [_cm(v) for v in zm]),
                 least_claim("Where the margin dips, zm 7.5 cm becomes unstable", _cm(0.075), [_cm(v) for v in zm],
-                            name="min")]),
+                            "min")]),
         Figure("20", "Controller time per cycle, Newton-Raphson and Levenberg-Marquardt (no measurement)",
                "timing", [("NR", {"ik": "nr", "measure": False}), ("LM", {"ik": "lm", "measure": False})],
                [_faster_claim("Levenberg-Marquardt is significantly faster than Newton-Raphson in all iterations",

@@ -7,6 +7,7 @@ First the standard walk (naowalk walk's defaults, seed 1) runs; its NAOWALK_PARA
 parameters every other run changes. Runs with the same parameters are run once. Runs that
 measure controller time (Figures 20-21) run one at a time after the others."""
 import argparse
+import math
 import os
 import re
 import shlex
@@ -186,25 +187,42 @@ def _changed(plan, name):
                      for flag, value in changes(plan.base, plan.settings[name])) or "standard walk"
 
 
+def _is_quick(args):
+    return args.quick and args.steps is None
+
+
+def _tracking_line(run):
+    """Every joint's RMS tracking error of a run, as one report line."""
+    return "RMS tracking error (commanded - measured) of every joint over the walk: " + ", ".join(
+        "%s %.2f deg" % (joint, math.degrees(value)) for joint, value in run.tracking.items()) + "."
+
+
 def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, base_log):
     params = base_log.params
     lines = ["# naowalk: the paper's §4.3-4.5 in simulation", "",
              "Written by `%s` (%s). naowalk version `%s`, robot model `%s`."
              % (" ".join([PROGRAM] + [shlex.quote(a) for a in sys.argv[1:]]),
-                "quick smoke run, %s steps per walk" % plan.base["steps"] if args.quick or args.steps
-                else "full run", params.version, params.urdf), "",
+                "quick smoke run, %s steps per walk" % plan.base["steps"] if _is_quick(args)
+                else "%s steps per walk" % plan.base["steps"], params.version, params.urdf), "",
+             *(["**Quick smoke run**: %s steps per walk, so every walk is its special first and last steps "
+                "(and a few normal ones at most); the verdicts show that the pipeline works, not what the full "
+                "experiments find. Run `tools/reproduce` without `--quick` for those." % plan.base["steps"], ""]
+               if _is_quick(args) else []),
              "Standard walk (naowalk walk's defaults, seed %d): %s." % (SEED, ", ".join(
                  "%s %s" % (flag, format_value(plan.base[flag])) for flag, _ in FLAG_FIELDS)), "",
              "## How the verdicts are computed", "",
              "Every finding below is checked by the rule in its row, evaluated by the program on the logs and "
              "summaries of the runs; no verdict is written by hand. Margins are taken over the walking cycles "
              "(from the first cycle of the first step to the last cycle of the last step). A setting is *more "
-             "stable* than another when it did not fall and the other did, or when both did the same and its "
-             "5th-percentile margin (p5; min where the rule says so) is larger. *Differ little*: no fall and a "
-             "spread of p5 of at most %d %% of their mean. Each rule is evaluated on the margin the paper could "
-             "measure (FSR CoP in the sensor AoS) and, where it concerns a margin, again on the simulation's "
-             "ground-truth margin (contact-force CoP in the true foot AoS), which the paper could not know. "
-             "— : the rule does not use that margin; n/a: a run it needs is missing."
+             "stable* than another when it did not fall and the other did, or when both did the same and the "
+             "statistic the rule names is better: a larger mean margin for findings about overall stability; "
+             "a larger 5th-percentile or smallest margin, or fewer cycles with a margin below 1 mm, for findings "
+             "about unstable moments. Values closer than the tolerance in the rule tie, and a tie is no order. *Differ "
+             "little*: no fall and a spread of the mean margins of at most %d %% of their average. Each rule is "
+             "evaluated on the margin the paper could measure (FSR CoP in the sensor AoS) and, where it "
+             "concerns a margin, again on the simulation's ground-truth margin (contact-force CoP in the true "
+             "foot AoS), which the paper could not know. — : the rule does not use that margin; n/a: a run it "
+             "needs is missing."
              % round(verdicts.SIMILAR_FRACTION * 100), "",
              "## Findings", "",
              "| Figure | Paper's finding | Rule | Simulation found | Agree (measured margin) | Agree (ground truth) |",
@@ -227,6 +245,8 @@ def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, b
         lines += ["## Figure %s: %s" % (figure.number, figure.title), ""]
         if figure.note:
             lines += [figure.note, ""]
+        if figure.kind.startswith("tracking:") and runs[figure.runs[0][0]].log is not None:
+            lines += [_tracking_line(runs[figure.runs[0][0]]), ""]
         if plotted.get(figure.number):
             lines += ["![Figure %s](%s)" % (figure.number, figure.file), ""]
         else:

@@ -2,9 +2,9 @@
 
 A verdict is True (the simulation agrees with the paper's finding), False (it does not) or None
 (not decidable: a run is missing or has no margin). Stability is ranked by a score: a run that
-fell is less stable than any run that did not; between runs with the same outcome, the larger
-margin statistic (the 5th percentile of the margin over the walking cycles, unless a rule says
-otherwise) is the more stable."""
+fell is less stable than any run that did not; between runs with the same outcome, the one whose
+statistic is larger by more than a tolerance is the more stable, and closer values are a tie
+(no order)."""
 import math
 
 # Two settings "differ little" when the spread of their margin statistic is at most this
@@ -13,35 +13,44 @@ SIMILAR_FRACTION = 0.25
 
 
 def score(fell, value):
-    """Stability score (comparable tuple) of a run, or None if value is missing or NaN."""
+    """Stability score of a run: (1 if it did not fall else 0, value), or None if value is
+    missing or NaN. Larger value = more stable."""
     if value is None or (isinstance(value, float) and math.isnan(value)):
         return None
     return (0 if fell else 1, value)
+
+
+def more_stable(a, b, tolerance):
+    """True if score a ranks above score b: a did not fall and b did, or both did the same and
+    a's value exceeds b's by more than tolerance (closer values are a tie)."""
+    if a[0] != b[0]:
+        return a[0] > b[0]
+    return a[1] - b[1] > tolerance
 
 
 def _defined(scores, labels):
     return all(scores.get(label) is not None for label in labels)
 
 
-def is_least_stable(scores, label):
-    """True if scores[label] is below every other score."""
+def is_least_stable(scores, label, tolerance=0.0):
+    """True if scores[label] ranks below every other score."""
     if not _defined(scores, scores):
         return None
-    return all(scores[label] < other for name, other in scores.items() if name != label)
+    return all(more_stable(other, scores[label], tolerance) for name, other in scores.items() if name != label)
 
 
-def is_most_stable(scores, label):
-    """True if scores[label] is above every other score."""
+def is_most_stable(scores, label, tolerance=0.0):
+    """True if scores[label] ranks above every other score."""
     if not _defined(scores, scores):
         return None
-    return all(scores[label] > other for name, other in scores.items() if name != label)
+    return all(more_stable(scores[label], other, tolerance) for name, other in scores.items() if name != label)
 
 
-def is_ordered(scores, labels):
-    """True if the scores strictly decrease along labels (most stable first)."""
+def is_ordered(scores, labels, tolerance=0.0):
+    """True if each score along labels ranks above the next (most stable first)."""
     if not _defined(scores, labels):
         return None
-    return all(scores[a] > scores[b] for a, b in zip(labels, labels[1:]))
+    return all(more_stable(scores[a], scores[b], tolerance) for a, b in zip(labels, labels[1:]))
 
 
 def are_similar(values, fraction=SIMILAR_FRACTION):
