@@ -245,7 +245,7 @@ def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, b
         lines += ["## Figure %s: %s" % (figure.number, figure.title), ""]
         if figure.note:
             lines += [figure.note, ""]
-        if figure.kind.startswith("tracking:") and runs[figure.runs[0][0]].log is not None:
+        if figure.number == "22" and runs[figure.runs[0][0]].log is not None:
             lines += [_tracking_line(runs[figure.runs[0][0]]), ""]
         if plotted.get(figure.number):
             lines += ["![Figure %s](%s)" % (figure.number, figure.file), ""]
