@@ -23,6 +23,7 @@
 #include "naowalk/render/camera.hpp"
 #include "naowalk/render/render_error.hpp"
 #include "naowalk/render/walk_video.hpp"
+#include "naowalk/sim/standing_pose.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "naowalk/sim/urdf_model.hpp"
 #include "naowalk/stability_t.hpp"
@@ -32,17 +33,6 @@
 namespace naowalk::app {
 
 namespace {
-
-// The joints other than the legs at the neutral pose NaoSim::PlaceStanding gives them (head
-// straight, arms hanging at the sides, elbows slightly bent), rad. The sim module keeps this
-// table private (src/sim/nao_sim.cpp), so it is repeated here; joints missing from the model
-// are skipped.
-constexpr std::pair<std::string_view, double> kNeutralUpperBody[] = {
-    {"HeadYaw", 0.0},         {"HeadPitch", 0.0},      {"LShoulderPitch", 1.4},
-    {"LShoulderRoll", 0.15},  {"LElbowYaw", -1.2},     {"LElbowRoll", -0.5},
-    {"LWristYaw", 0.0},       {"LHand", 0.0},          {"RShoulderPitch", 1.4},
-    {"RShoulderRoll", -0.15}, {"RElbowYaw", 1.2},      {"RElbowRoll", 0.5},
-    {"RWristYaw", 0.0},       {"RHand", 0.0}};
 
 constexpr std::string_view kDefaultUrdf = "urdf/nao.urdf";
 
@@ -135,7 +125,7 @@ class LoggedRobot {
         q_(model.joints.size(), 0.0),
         torso_(model.LinkIndex("torso")),
         soles_{model.LinkIndex("l_sole"), model.LinkIndex("r_sole")} {
-    for (const auto& [name, angle] : kNeutralUpperBody) {
+    for (const auto& [name, angle] : sim::kNeutralUpperBody) {
       const int j = model.FindJoint(name);
       if (j >= 0) q_[static_cast<std::size_t>(j)] = angle;
     }

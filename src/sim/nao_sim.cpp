@@ -5,20 +5,12 @@
 #include <utility>
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/sim/standing_pose.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 
 namespace naowalk::sim {
 
 namespace {
-
-// The neutral pose of the joints other than the legs: head straight, arms hanging at the
-// sides with slightly bent elbows, hands closed. rad.
-constexpr std::pair<std::string_view, double> kNeutralUpperBody[] = {
-    {"HeadYaw", 0.0},         {"HeadPitch", 0.0},      {"LShoulderPitch", 1.4},
-    {"LShoulderRoll", 0.15},  {"LElbowYaw", -1.2},     {"LElbowRoll", -0.5},
-    {"LWristYaw", 0.0},       {"LHand", 0.0},          {"RShoulderPitch", 1.4},
-    {"RShoulderRoll", -0.15}, {"RElbowYaw", 1.2},      {"RElbowRoll", 0.5},
-    {"RWristYaw", 0.0},       {"RHand", 0.0}};
 
 // Fallen: torso lower than this (m) or tilted more than this (rad).
 constexpr double kFallenHeight = 0.2;
