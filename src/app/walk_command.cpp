@@ -45,6 +45,7 @@ struct WalkFlags {
   int width = 640;
   int height = 480;
   double fps = 25.0;
+  double fov_deg = 45.0;
 };
 
 // Choice strings -> settings; InputError names the flag and what it accepts.
@@ -86,6 +87,7 @@ void Resolve(WalkFlags& f) {
     v.width = f.width;
     v.height = f.height;
     v.fps = f.fps;
+    v.fov_deg = f.fov_deg;
     v.stream_period = c.cycle_s;
     f.outputs.video = v;
   }
@@ -165,6 +167,7 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--width", f->width, "Video width [px]")->capture_default_str();
   cmd->add_option("--height", f->height, "Video height [px]")->capture_default_str();
   cmd->add_option("--fps", f->fps, "Video frames per simulated second")->capture_default_str();
+  cmd->add_option("--fov", f->fov_deg, "Video vertical field of view [deg]")->capture_default_str();
   cmd->callback([f, &exit_code] { exit_code = RunWalkCommand(*f); });
 }
 

@@ -193,9 +193,19 @@ TEST_CASE("Video errors: a missing ffmpeg or an unwritable path is one clear lin
   const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
   CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
             log, naowalk::lcm_io::kParamsChannel).size() == 1);
-  // With ffmpeg the same walk records its video.
-  CHECK(Naowalk(dir, WalkArgs(dir, video)).exit_code == 0);
+  // With ffmpeg the same walk records its video, and PNG frames on request.
+  const Run recorded = Naowalk(
+      dir, WalkArgs(dir, video + " --camera side --width 320 --height 240 --fps 10 --fov 50 "
+                                 "--frames '" + dir.File("frames") + "'"));
+  INFO(recorded.err);
+  CHECK(recorded.exit_code == 0);
   CHECK(std::filesystem::file_size(dir.File("walk.mp4")) > 1000);
+  // Two steps of ts = 1.5 s at 10 fps: 3 s of walk -> ceil(151 x 0.02 x 10) = 31 frames.
+  int frames = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.File("frames"))) {
+    frames += entry.path().extension() == ".png" ? 1 : 0;
+  }
+  CHECK(frames == 31);
 }
 
 TEST_CASE("--config reads flags from TOML; flags on the command line win", "[walk]") {
