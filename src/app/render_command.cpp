@@ -21,7 +21,6 @@
 #include "naowalk/lcm_io/log_reader.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/render/camera.hpp"
-#include "naowalk/render/render_error.hpp"
 #include "naowalk/render/walk_video.hpp"
 #include "naowalk/sim/standing_pose.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
@@ -29,6 +28,7 @@
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
+#include "video_options.hpp"
 
 namespace naowalk::app {
 
@@ -38,13 +38,7 @@ constexpr std::string_view kDefaultUrdf = "urdf/nao.urdf";
 
 struct RenderCommandOptions {
   std::string log;
-  std::string video;
-  std::string frames;
-  std::string camera = "three-quarter";
-  int width = 640;
-  int height = 480;
-  double fps = 25.0;
-  double fov = 45.0;
+  VideoFlags video;
   std::string urdf;
 };
 
@@ -214,32 +208,19 @@ std::optional<render::FrameStability> StabilityOf(const naowalk::stability_t& s,
 }
 
 void RunRender(const RenderCommandOptions& options) {
-  if (options.video.empty() && options.frames.empty()) {
+  if (!options.video.Wanted()) {
     throw InputError("render needs an output: --video FILE.mp4 and/or --frames DIR");
   }
-  const render::CameraMode mode = render::ParseCameraMode(options.camera);
   const WalkLog walk = ReadWalkLog(options.log);
   const lipm::WalkPlan plan = PlanOf(walk.params, options.log);
   const sim::UrdfModel model = LoadModel(options.urdf, walk.params.urdf);
   LoggedRobot robot(model);
 
-  render::WalkVideoOptions video_options;
-  video_options.video_path = options.video;
-  video_options.frames_dir = options.frames;
-  video_options.camera.mode = mode;
-  video_options.width = options.width;
-  video_options.height = options.height;
-  video_options.fps = options.fps;
-  video_options.fov_deg = options.fov;
-  if (std::isfinite(walk.params.control_period) && walk.params.control_period > 0.0) {
-    video_options.stream_period = walk.params.control_period;
-  }
-  std::unique_ptr<render::WalkVideo> video;
-  try {
-    video = std::make_unique<render::WalkVideo>(video_options);
-  } catch (const render::RenderError& e) {
-    throw InputError(e.what());  // ffmpeg (or OSMesa) missing: the environment cannot render
-  }
+  const double period = std::isfinite(walk.params.control_period) && walk.params.control_period > 0.0
+                            ? walk.params.control_period
+                            : render::WalkVideoOptions{}.stream_period;
+  const render::WalkVideoOptions video_options = ToWalkVideoOptions(options.video, period);
+  const std::unique_ptr<render::WalkVideo> video = OpenWalkVideo(video_options);
 
   std::vector<Iso3> X_W_links;
   robot.LinkPoses(walk.states.front(), X_W_links);
@@ -271,10 +252,10 @@ void RunRender(const RenderCommandOptions& options) {
   const double duration = 1e-6 * static_cast<double>(walk.states.back().utime -
                                                       walk.states.front().utime);
   std::printf("render: %d frames at %g fps (%dx%d, %s camera) of %.2f s of walk%s%s%s%s\n",
-              video->frames_written(), options.fps, options.width, options.height,
-              render::Name(mode), duration, options.video.empty() ? "" : " -> ",
-              options.video.c_str(), options.frames.empty() ? "" : " -> ",
-              options.frames.c_str());
+              video->frames_written(), video_options.fps, video_options.width,
+              video_options.height, render::Name(video_options.camera.mode), duration,
+              video_options.video_path.empty() ? "" : " -> ", video_options.video_path.c_str(),
+              video_options.frames_dir.empty() ? "" : " -> ", video_options.frames_dir.c_str());
 }
 
 }  // namespace
@@ -289,22 +270,7 @@ void RegisterRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--log", options->log, "The walk's LCM log (naowalk walk --log)")
       ->required()
       ->type_name("FILE.lcmlog");
-  cmd->add_option("--video", options->video, "Write an H.264 MP4 video (needs ffmpeg)")
-      ->type_name("FILE.mp4");
-  cmd->add_option("--frames", options->frames, "Write numbered PNG frames into this directory")
-      ->type_name("DIR");
-  cmd->add_option("--camera", options->camera,
-                  "Camera following the torso: side, front, top, three-quarter")
-      ->capture_default_str()
-      ->type_name("MODE");
-  cmd->add_option("--width", options->width, "Image width [pixels] (even for a video)")
-      ->capture_default_str();
-  cmd->add_option("--height", options->height, "Image height [pixels] (even for a video)")
-      ->capture_default_str();
-  cmd->add_option("--fps", options->fps, "Frames per second of simulated time")
-      ->capture_default_str();
-  cmd->add_option("--fov", options->fov, "Vertical field of view [degrees]")
-      ->capture_default_str();
+  AddVideoOptions(*cmd, options->video);
   cmd->add_option("--urdf", options->urdf,
                   "Robot model (default: the log's, else " + std::string(kDefaultUrdf) + ")")
       ->type_name("FILE");

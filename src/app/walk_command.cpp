@@ -14,7 +14,7 @@
 #include "commands.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/ik/ik_method.hpp"
-#include "naowalk/render/camera.hpp"
+#include "video_options.hpp"
 #include "walk_params_options.hpp"
 #include "walk_run.hpp"
 
@@ -39,13 +39,7 @@ struct WalkFlags {
   std::string fsr_filter = "on";
   std::string timing = "wall";
   bool quiet = false;
-  std::string video;
-  std::string frames;
-  std::string camera = "three-quarter";
-  int width = 640;
-  int height = 480;
-  double fps = 25.0;
-  double fov_deg = 45.0;
+  VideoFlags video;
 };
 
 // Choice strings -> settings; InputError names the flag and what it accepts.
@@ -79,18 +73,7 @@ void Resolve(WalkFlags& f) {
   f.sim.seed = static_cast<std::uint64_t>(f.run.seed);
   f.run.urdf = f.sim.urdf_path;
   f.outputs.progress = !f.quiet && isatty(STDERR_FILENO);
-  if (!f.video.empty() || !f.frames.empty()) {
-    render::WalkVideoOptions v;
-    v.video_path = f.video;
-    v.frames_dir = f.frames;
-    v.camera.mode = render::ParseCameraMode(f.camera);
-    v.width = f.width;
-    v.height = f.height;
-    v.fps = f.fps;
-    v.fov_deg = f.fov_deg;
-    v.stream_period = c.cycle_s;
-    f.outputs.video = v;
-  }
+  if (f.video.Wanted()) f.outputs.video = ToWalkVideoOptions(f.video, c.cycle_s);
 }
 
 int RunWalkCommand(WalkFlags& flags) {
@@ -160,14 +143,7 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
                   "wall: log each cycle's wall-clock cost; off: log zeros (byte-identical logs)")
       ->capture_default_str();
   cmd->add_flag("--quiet", f->quiet, "No progress line and no summary on stdout");
-  cmd->add_option("--video", f->video, "Also render an MP4 of the walk (ffmpeg)");
-  cmd->add_option("--frames", f->frames, "Also write PNG frames into this folder");
-  cmd->add_option("--camera", f->camera, "side, front, top or three-quarter")
-      ->capture_default_str();
-  cmd->add_option("--width", f->width, "Video width [px]")->capture_default_str();
-  cmd->add_option("--height", f->height, "Video height [px]")->capture_default_str();
-  cmd->add_option("--fps", f->fps, "Video frames per simulated second")->capture_default_str();
-  cmd->add_option("--fov", f->fov_deg, "Video vertical field of view [deg]")->capture_default_str();
+  AddVideoOptions(*cmd, f->video);
   cmd->callback([f, &exit_code] { exit_code = RunWalkCommand(*f); });
 }
 

@@ -7,9 +7,7 @@ namespace naowalk::app {
 
 namespace {
 
-template <std::size_t N>
-void Copy(const Vec3& v, double (&out)[N]) {
-  static_assert(N == 3);
+void Copy(const Vec3& v, double (&out)[3]) {
   out[0] = v.x();
   out[1] = v.y();
   out[2] = v.z();

@@ -9,14 +9,13 @@
 #include "naowalk/control/plan_check.hpp"
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/control/walk_statistics.hpp"
-#include "naowalk/common/error.hpp"
 #include "naowalk/lcm_io/channels.hpp"
 #include "naowalk/lcm_io/fan_out_publisher.hpp"
 #include "naowalk/lcm_io/lcm_publisher.hpp"
 #include "naowalk/lcm_io/log_file_publisher.hpp"
 #include "naowalk/lcm_io/publisher.hpp"
-#include "naowalk/render/render_error.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
+#include "video_options.hpp"
 #include "naowalk/stability/sole_support.hpp"
 
 namespace naowalk::app {
@@ -65,11 +64,7 @@ class VideoTap {
  public:
   VideoTap(const WalkOutputs& outputs, const lipm::WalkPlan& plan) {
     if (!outputs.video) return;
-    try {
-      video_.emplace(*outputs.video);
-    } catch (const render::RenderError& e) {
-      throw InputError(e.what());  // ffmpeg or OSMesa cannot start: the user's setup
-    }
+    video_ = OpenWalkVideo(*outputs.video);
     for (const lipm::Footstep& step : plan.Footsteps()) {
       Iso3 X_W_sole = Iso3::Identity();
       X_W_sole.translation() = step.p_W;
@@ -107,7 +102,7 @@ class VideoTap {
   }
 
  private:
-  std::optional<render::WalkVideo> video_;
+  std::unique_ptr<render::WalkVideo> video_;
   std::vector<render::PlannedFootprint> footprints_;
   std::vector<Iso3> links_;
 };
