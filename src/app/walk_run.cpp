@@ -51,10 +51,11 @@ std::unique_ptr<lcm_io::Publisher> MakePublisher(const WalkOutputs& outputs) {
   return fan_out;
 }
 
-int StepsCompleted(const lipm::WalkPlan& plan, double t_reached) {
+// Steps whose end lies at or before walk time t.
+int StepsCompleted(const lipm::WalkPlan& plan, double t) {
   int done = 0;
   for (int j = 0; j < plan.StepCount(); ++j) {
-    if (plan.StepStart(j) + plan.StepDuration(j) <= t_reached + 1e-9) ++done;
+    if (plan.StepStart(j) + plan.StepDuration(j) <= t + 1e-9) ++done;
   }
   return done;
 }
@@ -140,7 +141,8 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
 
   WalkSummary summary;
   const WallClock::time_point wall_start = WallClock::now();
-  double t_reached = 0.0;
+  double t_reached = 0.0;   // walk time simulated
+  double t_standing = 0.0;  // walk time the robot was last seen standing
   for (int k = 0; k < cycles; ++k) {
     const double t = k * cycle;
     const control::CycleRecord& record = controller.Cycle(robot, t);
@@ -179,6 +181,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
       summary.fall_time_s = t_reached;
       break;
     }
+    t_standing = t_reached;
     if (stop) {
       summary.interrupted = true;
       break;
@@ -201,9 +204,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   video.Close();
 
   summary.steps_planned = plan.StepCount();
-  summary.steps_completed = summary.fell && summary.fall_time_s <= plan.Duration()
-                                ? StepsCompleted(plan, summary.fall_time_s - cycle)
-                                : StepsCompleted(plan, t_reached);
+  summary.steps_completed = StepsCompleted(plan, t_standing);
   summary.duration_s = t_reached;
   summary.distance_m = robot.Truth().X_W_torso.translation().x() - x0;
   summary.distance_planned_m = plan.Sample(plan.Duration()).p_W_torso.x();

@@ -118,6 +118,35 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(run.out.empty());
 }
 
+TEST_CASE("A walk too fast for the robot falls: exit 1, the summary says when, the log reads",
+          "[walk]") {
+  // ts <= 0.5 s falls in Bullet (the swing leg's mass is outside the point-mass model).
+  TempDir dir("walk-fall");
+  const Run run = Naowalk(dir, WalkArgs(dir, "--ts 0.3 --td 0.15"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 1);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  INFO(summary);
+  CHECK(JsonNumber(summary, "fell") == 1);
+  const double fall_time = JsonNumber(summary, "fall_time_s");
+  CHECK(fall_time > 0.0);
+  // Steps completed: those that ended before the fall (first step ts, then ts + td each).
+  int ended = 0;
+  for (int j = 0; j < 8; ++j) {
+    const double end = j == 7 ? 2 * 0.3 + 6 * 0.45 : 0.3 + j * 0.45;
+    ended += end < fall_time - 1e-9 ? 1 : 0;
+  }
+  CHECK(JsonNumber(summary, "steps_completed") == ended);
+  CHECK(ended < 8);
+  // The log ends at the fall and decodes completely.
+  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  const auto states =
+      naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
+  REQUIRE_FALSE(states.empty());
+  const double logged = 1e-6 * static_cast<double>(states.back().utime - states.front().utime);
+  CHECK(logged == Approx(fall_time - 0.02).margin(1e-6));
+}
+
 TEST_CASE("Newton-Raphson and gradient descent walks run to the end or report their failures",
           "[walk]") {
   for (const std::string method : {"nr", "gd"}) {
