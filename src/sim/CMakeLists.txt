@@ -5,7 +5,8 @@ find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 
 naowalk_module(sim
-  SOURCES urdf_model.cpp urdf_kinematics.cpp mesh_loader.cpp bullet_world.cpp multibody_constraints.cpp joint_servo.cpp
+  SOURCES urdf_model.cpp urdf_kinematics.cpp mesh_loader.cpp bullet_world.cpp multibody_constraints.cpp
+          multibody_mass_matrix.cpp robot_constraint_solver.cpp joint_servo.cpp
           fsr_model.cpp ground_truth.cpp standing_pose.cpp nao_sim.cpp
   DEPS naowalk_common Eigen3::Eigen)
 target_include_directories(naowalk_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}

@@ -15,6 +15,7 @@
 #include "naowalk/sim/mesh_loader.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "multibody_constraints.hpp"
+#include "robot_constraint_solver.hpp"
 
 namespace naowalk::sim {
 
@@ -64,13 +65,13 @@ struct BulletWorld::Impl {
   btDefaultCollisionConfiguration collision_config;
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
-  btMultiBodyConstraintSolver solver;
+  RobotConstraintSolver solver;
   btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
 
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
-  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<std::unique_ptr<JointSpaceConstraint>> constraints;
   std::unique_ptr<btBoxShape> ground_shape;
   std::unique_ptr<btRigidBody> ground;
 
@@ -265,7 +266,9 @@ void BulletWorld::Impl::BuildMultiBody() {
           kHardConstraintImpulse));
     }
   }
+  if (!options.reference_solver) solver.SetRobot(body.get());
   for (auto& constraint : constraints) {
+    if (!options.reference_solver) constraint->UseMassMatrix(&solver.MassMatrix());
     constraint->finalizeMultiDof();
     world.addMultiBodyConstraint(constraint.get());
   }

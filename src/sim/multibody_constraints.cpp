@@ -2,6 +2,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace naowalk::sim {
@@ -51,11 +52,54 @@ btMultiBodySolverConstraint& JointSpaceConstraint::AddRow(btMultiBodyConstraintA
   r.m_angularComponentB.setZero();
   r.m_solverBodyIdA = data.m_fixedBodyId;
   r.m_solverBodyIdB = data.m_fixedBodyId;
+  if (mass_ != nullptr) {
+    FillRow(r, data, jacobianA(row), desired_velocity, lower, upper);
+    return r;
+  }
   const btVector3 zero(0, 0, 0);
   fillMultiBodyConstraint(r, data, jacobianA(row), nullptr, zero, zero, zero, zero,
                           /*posError=*/0.0, info, lower, upper, /*angConstraint=*/false,
                           /*relaxation=*/1.0, /*isFriction=*/false, desired_velocity);
   return r;
+}
+
+void JointSpaceConstraint::FillRow(btMultiBodySolverConstraint& r, btMultiBodyJacobianData& data,
+                                   const double* jacobian, double desired_velocity, double lower,
+                                   double upper) const {
+  r.m_multiBodyA = m_bodyA;
+  r.m_multiBodyB = nullptr;
+  r.m_linkA = m_linkA;
+  r.m_linkB = -1;
+  const int dofs = m_bodyA->getNumDofs() + 6;
+  r.m_deltaVelAindex = m_bodyA->getCompanionId();
+  if (r.m_deltaVelAindex < 0) {
+    r.m_deltaVelAindex = data.m_deltaVelocities.size();
+    m_bodyA->setCompanionId(r.m_deltaVelAindex);
+    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + dofs);
+  }
+  r.m_jacAindex = data.m_jacobians.size();
+  data.m_jacobians.resize(data.m_jacobians.size() + dofs);
+  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + dofs);
+  double* J = &data.m_jacobians[r.m_jacAindex];
+  double* response = &data.m_deltaVelocitiesUnitImpulse[r.m_jacAindex];
+  std::copy(jacobian, jacobian + dofs, J);
+  mass_->Solve(J, response);
+  double denominator = 0.0;
+  double velocity = 0.0;
+  const double* u = m_bodyA->getVelocityVector();
+  for (int i = 0; i < dofs; ++i) {
+    denominator += J[i] * response[i];
+    velocity += J[i] * u[i];
+  }
+  r.m_jacDiagABInv = denominator > SIMD_EPSILON ? 1.0 / denominator : 0.0;
+  r.m_friction = 0.0;
+  r.m_appliedImpulse = 0.0;
+  r.m_appliedPushImpulse = 0.0;
+  r.m_rhs = (desired_velocity - velocity) * r.m_jacDiagABInv;
+  r.m_rhsPenetration = 0.0;
+  r.m_cfm = 0.0;
+  r.m_lowerLimit = lower;
+  r.m_upperLimit = upper;
 }
 
 ServoMotorConstraint::ServoMotorConstraint(btMultiBody* body, int link,

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "multibody_mass_matrix.hpp"
+
 namespace naowalk::sim {
 
 // Shared plumbing: one-body rows, island bookkeeping.
@@ -24,6 +26,9 @@ class JointSpaceConstraint : public btMultiBodyConstraint {
   int getIslandIdA() const override;
   int getIslandIdB() const override { return getIslandIdA(); }
   void debugDraw(btIDebugDraw*) override {}
+  // Rows take the robot's response from this mass matrix (kept current by the solver, see
+  // robot_constraint_solver.hpp) instead of Bullet's articulated-body sweep; null: Bullet's.
+  void UseMassMatrix(const MultiBodyMassMatrix* mass) { mass_ = mass; }
 
  protected:
   // Appends a row with this constraint's jacobianA(row), asking J qdot = desired_velocity with an
@@ -34,6 +39,13 @@ class JointSpaceConstraint : public btMultiBodyConstraint {
                                       double desired_velocity, double lower, double upper);
   // Index of a link's joint velocity inside the multibody's velocity vector.
   int DofColumn(int link) const { return 6 + m_bodyA->getLink(link).m_dofOffset; }
+
+ private:
+  // fillMultiBodyConstraint for a one-body row without position error, response from mass_.
+  void FillRow(btMultiBodySolverConstraint& r, btMultiBodyJacobianData& data, const double* jacobian,
+               double desired_velocity, double lower, double upper) const;
+
+  const MultiBodyMassMatrix* mass_ = nullptr;
 };
 
 // Torque-limited PD on one revolute joint, integrated implicitly (stable for any gains):

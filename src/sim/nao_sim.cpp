@@ -32,6 +32,7 @@ WorldOptions ToWorldOptions(const SimOptions& o) {
   w.solver_iterations = o.solver_iterations;
   w.joint_row_passes = o.joint_row_passes;
   w.solver_residual = o.solver_residual;
+  w.reference_solver = o.reference_solver;
   w.friction = o.friction;
   w.gravity = o.gravity;
   return w;

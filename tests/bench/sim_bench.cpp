@@ -27,6 +27,7 @@ struct Settings {
   int iterations = naowalk::sim::SimOptions{}.solver_iterations;
   std::string python = NAOWALK_BUILD_DIR "/venv/bin/python";
   bool peer = true;
+  bool reference = false;
 };
 
 double Median(std::vector<double> v) {
@@ -65,15 +66,19 @@ int main(int argc, char** argv) {
       s.python = argv[++i];
     } else if (arg == "--no-peer") {
       s.peer = false;
+    } else if (arg == "--reference-solver") {
+      s.reference = true;
     } else {
       std::fprintf(stderr,
-                   "usage: bench_sim [--steps N] [--iterations N] [--python PATH] [--no-peer]\n");
+                   "usage: bench_sim [--steps N] [--iterations N] [--python PATH] [--no-peer] "
+                   "[--reference-solver]\n");
       return 2;
     }
   }
   naowalk::sim::SimOptions options;
   options.urdf_path = NAOWALK_SOURCE_DIR "/urdf/nao.urdf";
   options.solver_iterations = s.iterations;
+  options.reference_solver = s.reference;
   naowalk::sim::NaoSim sim(options);
   sim.PlaceStanding(naowalk::sim::StandingLegAngles(sim.Model(), 0.30));
   const std::string pose_path = NAOWALK_BUILD_DIR "/sim_bench_pose.txt";

@@ -24,6 +24,10 @@ struct WorldOptions {
   int joint_row_passes = 2;           // passes over the joint rows (servos, limits, mimic
                                       // couplings) in each iteration, before the contacts
   double solver_residual = 1e-7;      // the solver stops early below this squared residual
+  // false: the robot's rows are built and solved by naowalk's RobotConstraintSolver (Bullet's
+  // equations, responses from one mass-matrix factorization per step); true: by Bullet's own
+  // btMultiBodyConstraintSolver alone (same results to rounding, slower; the reference).
+  bool reference_solver = false;
   double friction = 0.9;              // Coulomb friction between robot and ground
   double gravity = 9.81;              // m/s^2, along -z
 };

@@ -25,6 +25,7 @@ struct SimOptions {
   int solver_iterations = 20;         // constraint solver iterations per step
   int joint_row_passes = 2;           // joint-row passes per iteration (see WorldOptions)
   double solver_residual = 1e-7;      // the solver stops early below this squared residual
+  bool reference_solver = false;      // Bullet's own solver instead of the fast one (WorldOptions)
   double friction = 0.9;              // robot-ground Coulomb friction
   double gravity = 9.81;              // m/s^2
   std::uint64_t seed = 0;             // seeds the FSR noise model

@@ -1,0 +1,368 @@
+#include "robot_constraint_solver.hpp"
+
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/ConstraintSolver/btSolverBody.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+#include "naowalk/common/error.hpp"
+
+namespace naowalk::sim {
+
+namespace {
+
+using ConstVectorMap = Eigen::Map<const Eigen::VectorXd>;
+using VectorMap = Eigen::Map<Eigen::VectorXd>;
+
+// Contact-point settings that change Bullet's row formulas; the fast rows implement none of them.
+constexpr int kSpecialContactFlags = BT_CONTACT_FLAG_HAS_CONTACT_CFM |
+                                     BT_CONTACT_FLAG_HAS_CONTACT_ERP |
+                                     BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING |
+                                     BT_CONTACT_FLAG_FRICTION_ANCHOR;
+// Upper bound of a normal contact impulse, as in Bullet.
+constexpr double kUnboundedImpulse = 1e10;
+
+}  // namespace
+
+void RobotConstraintSolver::SetRobot(btMultiBody* robot) {
+  NAOWALK_INVARIANT(robot != nullptr && MultiBodyMassMatrix::Supports(*robot),
+                    "the fast solver's robot floats and has revolute joints only");
+  robot_ = robot;
+}
+
+bool RobotConstraintSolver::IsRobotGroundContact(const btPersistentManifold& manifold,
+                                                 const btContactSolverInfo& info) const {
+  const auto* link_a = btMultiBodyLinkCollider::upcast(manifold.getBody0());
+  const auto* link_b = btMultiBodyLinkCollider::upcast(manifold.getBody1());
+  if ((link_a != nullptr) == (link_b != nullptr)) return false;
+  const btMultiBodyLinkCollider* robot_side = link_a != nullptr ? link_a : link_b;
+  const btCollisionObject* ground = link_a != nullptr ? manifold.getBody1() : manifold.getBody0();
+  if (robot_side->m_multiBody != robot_ || !ground->isStaticObject()) return false;
+  if (robot_side->hasAnisotropicFriction() || ground->hasAnisotropicFriction()) return false;
+  if (info.m_solverMode & (SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
+                           SOLVER_USE_ARTICULATED_WARMSTARTING)) {
+    return false;
+  }
+  for (int j = 0; j < manifold.getNumContacts(); ++j) {
+    const btManifoldPoint& point = manifold.getContactPoint(j);
+    if (point.m_contactPointFlags & kSpecialContactFlags) return false;
+    if (point.m_combinedRollingFriction > 0.0 || point.m_combinedSpinningFriction > 0.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void RobotConstraintSolver::convertContacts(btPersistentManifold** manifolds, int count,
+                                            const btContactSolverInfo& info) {
+  fast_rows_ = robot_ != nullptr;
+  if (fast_rows_) mass_.Update(*robot_);
+  for (int i = 0; i < count; ++i) {
+    btPersistentManifold* manifold = manifolds[i];
+    if (fast_rows_ && IsRobotGroundContact(*manifold, info)) {
+      AddRobotGroundContact(*manifold, info);
+      continue;
+    }
+    fast_rows_ = false;
+    const bool multibody = btMultiBodyLinkCollider::upcast(manifold->getBody0()) != nullptr ||
+                           btMultiBodyLinkCollider::upcast(manifold->getBody1()) != nullptr;
+    if (multibody) {
+      convertMultiBodyContact(manifold, info);
+    } else {
+      convertContact(manifold, info);
+    }
+  }
+  // The joint-space rows (multibody_constraints) take their responses from MassMatrix().
+  m_data.m_solverBodyPool = &m_tmpSolverBodyPool;
+  m_data.m_fixedBodyId = m_fixedBodyId;
+  for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
+    m_tmpMultiBodyConstraints[i]->createConstraintRows(m_multiBodyNonContactConstraints, m_data,
+                                                       info);
+  }
+  NAOWALK_INVARIANT((info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) == 0,
+                    "joint rows start cold (no articulated warm starting)");
+  for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
+    btMultiBodySolverConstraint& row = m_multiBodyNonContactConstraints[i];
+    row.m_appliedImpulse = 0.0;
+    fast_rows_ = fast_rows_ && RowIsOnRobotOnly(row);
+  }
+  fast_rows_ = fast_rows_ && m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
+               m_multiBodySpinningFrictionContactConstraints.size() == 0;
+  if (fast_rows_) {
+    nonzero_index_.clear();
+    nonzero_value_.clear();
+    IndexJacobians(m_multiBodyNonContactConstraints, joint_jacobians_);
+    IndexJacobians(m_multiBodyNormalContactConstraints, normal_jacobians_);
+    IndexJacobians(m_multiBodyFrictionContactConstraints, friction_jacobians_);
+  }
+}
+
+void RobotConstraintSolver::IndexJacobians(const btMultiBodyConstraintArray& rows,
+                                           std::vector<SparseRow>& out) {
+  const int dofs = robot_->getNumDofs() + 6;
+  out.resize(static_cast<size_t>(rows.size()));
+  for (int r = 0; r < rows.size(); ++r) {
+    const double* J = &m_data.m_jacobians[rows[r].m_jacAindex];
+    SparseRow& sparse = out[static_cast<size_t>(r)];
+    sparse.begin = static_cast<int>(nonzero_index_.size());
+    for (int i = 0; i < dofs; ++i) {
+      if (J[i] == 0.0) continue;
+      nonzero_index_.push_back(i);
+      nonzero_value_.push_back(J[i]);
+    }
+    sparse.end = static_cast<int>(nonzero_index_.size());
+  }
+}
+
+double RobotConstraintSolver::Dot(const SparseRow& J, const double* dv) const {
+  double sum = 0.0;
+  for (int k = J.begin; k < J.end; ++k) {
+    sum += nonzero_value_[static_cast<size_t>(k)] * dv[nonzero_index_[static_cast<size_t>(k)]];
+  }
+  return sum;
+}
+
+void RobotConstraintSolver::AddRobotGroundContact(btPersistentManifold& manifold,
+                                                  const btContactSolverInfo& info) {
+  const auto* link_a = btMultiBodyLinkCollider::upcast(manifold.getBody0());
+  const bool robot_is_a = link_a != nullptr;
+  const btMultiBodyLinkCollider* robot_side =
+      robot_is_a ? link_a : btMultiBodyLinkCollider::upcast(manifold.getBody1());
+  btCollisionObject* ground =
+      const_cast<btCollisionObject*>(robot_is_a ? manifold.getBody1() : manifold.getBody0());
+  const int ground_body = getOrInitSolverBody(*ground, info.m_timeStep);
+  // Rows are written with the robot as side A; when it is side B of the manifold, its
+  // directions are the manifold's negated, which is Bullet's side-B Jacobian.
+  const double side = robot_is_a ? 1.0 : -1.0;
+  for (int j = 0; j < manifold.getNumContacts(); ++j) {
+    btManifoldPoint& point = manifold.getContactPoint(j);
+    if (!(point.getDistance() <= manifold.getContactProcessingThreshold())) {
+      point.m_appliedImpulse = 0.0;
+      point.m_prevRHS = 0.0;
+      continue;
+    }
+    const btVector3& p_W = robot_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB();
+    const int normal_index = m_multiBodyNormalContactConstraints.size();
+    btMultiBodySolverConstraint& normal =
+        AddContactRow(m_multiBodyNormalContactConstraints, point, robot_side->m_link, p_W,
+                      side * point.m_normalWorldOnB, false, ground_body, info);
+    normal.m_frictionIndex = m_multiBodyFrictionContactConstraints.size();
+    btPlaneSpace1(point.m_normalWorldOnB, point.m_lateralFrictionDir1,
+                  point.m_lateralFrictionDir2);
+    point.m_lateralFrictionDir1.normalize();
+    point.m_lateralFrictionDir2.normalize();
+    AddContactRow(m_multiBodyFrictionContactConstraints, point, robot_side->m_link, p_W,
+                  side * point.m_lateralFrictionDir1, true, ground_body, info)
+        .m_frictionIndex = normal_index;
+    if (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) {
+      AddContactRow(m_multiBodyFrictionContactConstraints, point, robot_side->m_link, p_W,
+                    side * point.m_lateralFrictionDir2, true, ground_body, info)
+          .m_frictionIndex = normal_index;
+    }
+  }
+}
+
+btMultiBodySolverConstraint& RobotConstraintSolver::AddContactRow(
+    btMultiBodyConstraintArray& rows, btManifoldPoint& point, int link, const btVector3& p_W,
+    const btVector3& direction_W, bool friction, int ground_body,
+    const btContactSolverInfo& info) {
+  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+  row.m_orgConstraint = nullptr;
+  row.m_orgDofIndex = -1;
+  row.m_solverBodyIdA = -1;
+  row.m_solverBodyIdB = ground_body;
+  row.m_multiBodyA = robot_;
+  row.m_linkA = link;
+  row.m_multiBodyB = nullptr;
+  row.m_linkB = -1;
+  row.m_originalContactPoint = &point;
+
+  const double dt = info.m_timeStep;
+  const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) / dt;
+  const double erp = friction ? info.m_frictionERP : info.m_erp2;
+  const int dofs = robot_->getNumDofs() + 6;
+  row.m_deltaVelAindex = robot_->getCompanionId();
+  if (row.m_deltaVelAindex < 0) {
+    row.m_deltaVelAindex = m_data.m_deltaVelocities.size();
+    robot_->setCompanionId(row.m_deltaVelAindex);
+    m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + dofs);
+  }
+  row.m_jacAindex = m_data.m_jacobians.size();
+  m_data.m_jacobians.resize(m_data.m_jacobians.size() + dofs);
+  m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + dofs);
+  double* jacobian = &m_data.m_jacobians[row.m_jacAindex];
+  double* response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+  mass_.ContactJacobian(*robot_, link, p_W, direction_W, jacobian);
+  mass_.Solve(jacobian, response);
+
+  const btVector3 p_W_link =
+      link < 0 ? robot_->getBasePos() : robot_->getLink(link).m_cachedWorldTransform.getOrigin();
+  row.m_relpos1CrossNormal = (p_W - p_W_link).cross(direction_W);
+  row.m_contactNormal1 = direction_W;
+  row.m_relpos2CrossNormal.setZero();  // the static ground takes no impulse
+  row.m_contactNormal2 = -direction_W;
+  row.m_angularComponentA.setZero();
+  row.m_angularComponentB.setZero();
+
+  const ConstVectorMap J(jacobian, dofs);
+  const double denominator = J.dot(ConstVectorMap(response, dofs)) + cfm;
+  row.m_jacDiagABInv = denominator > SIMD_EPSILON ? info.m_sor / denominator : 0.0;
+  const double relative_velocity = J.dot(ConstVectorMap(robot_->getVelocityVector(), dofs));
+  row.m_friction = point.m_combinedFriction;
+  double velocity_error = -relative_velocity;
+  double positional_error = 0.0;
+  if (!friction) {
+    velocity_error += std::max(0.0, restitutionCurve(relative_velocity, point.m_combinedRestitution,
+                                                     info.m_restitutionVelocityThreshold));
+    const double distance = point.getDistance() + info.m_linearSlop;
+    if (distance > 0.0) {
+      velocity_error -= distance / dt;  // close the gap within the step, no further
+    } else {
+      positional_error = -distance * erp / dt;
+    }
+  }
+  row.m_rhs = (positional_error + velocity_error) * row.m_jacDiagABInv;
+  row.m_rhsPenetration = 0.0;
+  row.m_lowerLimit = friction ? -row.m_friction : 0.0;
+  row.m_upperLimit = friction ? row.m_friction : kUnboundedImpulse;
+  row.m_cfm = cfm * row.m_jacDiagABInv;
+  row.m_appliedImpulse = 0.0;
+  row.m_appliedPushImpulse = 0.0;
+  return row;
+}
+
+bool RobotConstraintSolver::RowIsOnRobotOnly(const btMultiBodySolverConstraint& row) const {
+  if (row.m_multiBodyA != robot_ || row.m_multiBodyB != nullptr) return false;
+  if (row.m_solverBodyIdB < 0) return true;
+  const btSolverBody& other = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+  return other.m_originalBody == nullptr || other.m_originalBody->isStaticObject();
+}
+
+double RobotConstraintSolver::ResolveRow(const btMultiBodySolverConstraint& row,
+                                         const SparseRow& J) {
+  const int dofs = robot_->getNumDofs() + 6;
+  VectorMap dv(&m_data.m_deltaVelocities[row.m_deltaVelAindex], dofs);
+  const ConstVectorMap response(&m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex], dofs);
+  double delta =
+      row.m_rhs - row.m_appliedImpulse * row.m_cfm - Dot(J, dv.data()) * row.m_jacDiagABInv;
+  const double sum = row.m_appliedImpulse + delta;
+  if (sum < row.m_lowerLimit) {
+    delta = row.m_lowerLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_lowerLimit;
+  } else if (sum > row.m_upperLimit) {
+    delta = row.m_upperLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_upperLimit;
+  } else {
+    row.m_appliedImpulse = sum;
+  }
+  dv += delta * response;
+  return delta / row.m_jacDiagABInv;
+}
+
+double RobotConstraintSolver::ResolveFrictionPair(const btMultiBodySolverConstraint& a,
+                                                  const SparseRow& J_a,
+                                                  const btMultiBodySolverConstraint& b,
+                                                  const SparseRow& J_b) {
+  const int dofs = robot_->getNumDofs() + 6;
+  VectorMap dv(&m_data.m_deltaVelocities[a.m_deltaVelAindex], dofs);
+  // Both rows see the velocities from before either is updated (as Bullet's cone rows).
+  double delta_b =
+      b.m_rhs - b.m_appliedImpulse * b.m_cfm - Dot(J_b, dv.data()) * b.m_jacDiagABInv;
+  double delta_a =
+      a.m_rhs - a.m_appliedImpulse * a.m_cfm - Dot(J_a, dv.data()) * a.m_jacDiagABInv;
+  const double sum_a = a.m_appliedImpulse + delta_a;
+  const double sum_b = b.m_appliedImpulse + delta_b;
+  a.m_appliedImpulse = sum_a;
+  b.m_appliedImpulse = sum_b;
+  if (sum_a * sum_a + sum_b * sum_b >= a.m_lowerLimit * b.m_lowerLimit) {
+    // Outside the circle: each component is clamped to the circle point in its direction.
+    const double radius = std::hypot(sum_a, sum_b);
+    const double limit_a = radius > 0.0 ? std::abs(a.m_lowerLimit * sum_a / radius) : 0.0;
+    const double limit_b = radius > 0.0 ? std::abs(b.m_lowerLimit * sum_b / radius) : 0.0;
+    const double clamped_a = std::clamp(sum_a, -limit_a, limit_a);
+    const double clamped_b = std::clamp(sum_b, -limit_b, limit_b);
+    delta_a += clamped_a - sum_a;
+    delta_b += clamped_b - sum_b;
+    a.m_appliedImpulse = clamped_a;
+    b.m_appliedImpulse = clamped_b;
+  }
+  dv += delta_a * ConstVectorMap(&m_data.m_deltaVelocitiesUnitImpulse[a.m_jacAindex], dofs);
+  dv += delta_b * ConstVectorMap(&m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex], dofs);
+  return delta_a / a.m_jacDiagABInv + delta_b / b.m_jacDiagABInv;
+}
+
+btScalar RobotConstraintSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
+                                                     int body_count,
+                                                     btPersistentManifold** manifolds,
+                                                     int manifold_count,
+                                                     btTypedConstraint** constraints,
+                                                     int constraint_count,
+                                                     const btContactSolverInfo& info,
+                                                     btIDebugDraw* debug) {
+  const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) &&
+                    !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
+  if (!fast_rows_ || !cone) {
+    return btMultiBodyConstraintSolver::solveSingleIteration(
+        iteration, bodies, body_count, manifolds, manifold_count, constraints, constraint_count,
+        info, debug);
+  }
+  // Rigid-body rows first (none between the robot and a static ground), then as Bullet: the
+  // joint rows in alternating order for the inner passes, the normal rows, the friction pairs.
+  double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, body_count, manifolds, manifold_count, constraints, constraint_count,
+      info, debug);
+  const int joint_rows = m_multiBodyNonContactConstraints.size();
+  double joint_residual = 0.0;
+  for (int pass = 0; pass < info.m_numNonContactInnerIterations; ++pass) {
+    joint_residual = 0.0;
+    for (int j = 0; j < joint_rows; ++j) {
+      const int index = (iteration & 1) ? j : joint_rows - 1 - j;
+      const double r = ResolveRow(m_multiBodyNonContactConstraints[index],
+                                  joint_jacobians_[static_cast<size_t>(index)]);
+      joint_residual = std::max(joint_residual, r * r);
+    }
+  }
+  residual = std::max(residual, joint_residual);
+  if (iteration < info.m_numIterations) {
+    for (int j = 0; j < m_multiBodyNormalContactConstraints.size(); ++j) {
+      const double r = ResolveRow(m_multiBodyNormalContactConstraints[j],
+                                  normal_jacobians_[static_cast<size_t>(j)]);
+      residual = std::max(residual, r * r);
+    }
+    for (int j = 0; j + 1 < m_multiBodyFrictionContactConstraints.size(); j += 2) {
+      btMultiBodySolverConstraint& a = m_multiBodyFrictionContactConstraints[j];
+      btMultiBodySolverConstraint& b = m_multiBodyFrictionContactConstraints[j + 1];
+      NAOWALK_INVARIANT(a.m_frictionIndex == b.m_frictionIndex, "friction rows come in pairs");
+      const double normal_impulse =
+          m_multiBodyNormalContactConstraints[a.m_frictionIndex].m_appliedImpulse;
+      a.m_lowerLimit = -(a.m_friction * normal_impulse);
+      a.m_upperLimit = a.m_friction * normal_impulse;
+      b.m_lowerLimit = -(b.m_friction * normal_impulse);
+      b.m_upperLimit = b.m_friction * normal_impulse;
+      const double r = ResolveFrictionPair(a, friction_jacobians_[static_cast<size_t>(j)], b,
+                                           friction_jacobians_[static_cast<size_t>(j) + 1]);
+      residual = std::max(residual, r * r);
+    }
+  }
+  if (robot_ != nullptr) robot_->setPosUpdated(false);
+  return residual;
+}
+
+btScalar RobotConstraintSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies,
+                                                              int body_count,
+                                                              const btContactSolverInfo& info) {
+  // Bullet's kernels add every update to the multibody as they go; the fast ones only to the
+  // solver's velocity vector, which then holds the same sum.
+  const int velocity_index = robot_ != nullptr ? robot_->getCompanionId() : -1;
+  if (fast_rows_ && velocity_index >= 0) {
+    robot_->applyDeltaVeeMultiDof2(&m_data.m_deltaVelocities[velocity_index], 1.0);
+  }
+  return btMultiBodyConstraintSolver::solveGroupCacheFriendlyFinish(bodies, body_count, info);
+}
+
+}  // namespace naowalk::sim

@@ -1,0 +1,81 @@
+#pragma once
+// Bullet's multibody constraint solver with the robot's rows made cheap (private to src/sim).
+//
+// btMultiBodyConstraintSolver solves every step's contact and joint rows by projected
+// Gauss-Seidel on impulses. For a 31-dof robot most of its time goes into two things: one
+// articulated-body sweep per row to get the robot's response M^-1 J^T, and scalar loops over all
+// dofs in every row update. This solver keeps Bullet's equations, row order, limits, friction cone
+// and stopping rule, and changes only how they are computed:
+//  - the responses come from one mass-matrix factorization per step (MultiBodyMassMatrix),
+//  - the rows of robot-ground contacts are built here (Bullet's formulas for a static ground:
+//    normal row with erp2 and linear slop, two friction rows in btPlaneSpace1 directions),
+//  - row updates are vectorised dot products and axpys over the robot's velocity vector, and
+//    the robot's velocity change is handed to it once at the end instead of at every update.
+// Anything else (another multibody, a dynamic rigid body, contact stiffness, rolling friction,
+// articulated warm starting) falls back to Bullet's own code for that step. Without a robot
+// (SetRobot not called) it is exactly btMultiBodyConstraintSolver: the reference the tests
+// compare with.
+
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+
+#include <vector>
+
+#include "multibody_mass_matrix.hpp"
+
+namespace naowalk::sim {
+
+class RobotConstraintSolver : public btMultiBodyConstraintSolver {
+  // A row's Jacobian entries [begin, end) in nonzero_index_ / nonzero_value_.
+  struct SparseRow {
+    int begin = 0;
+    int end = 0;
+  };
+
+ public:
+  // The robot whose rows are built and solved here; it must float and have revolute joints only
+  // (MultiBodyMassMatrix::Supports).
+  void SetRobot(btMultiBody* robot);
+  // The robot's mass matrix of the current step, for the joint-space rows (multibody_constraints).
+  const MultiBodyMassMatrix& MassMatrix() const { return mass_; }
+  // Whether the last solve ran entirely on the fast path.
+  bool LastSolveWasFast() const { return fast_rows_; }
+
+ protected:
+  void convertContacts(btPersistentManifold** manifolds, int count,
+                       const btContactSolverInfo& info) override;
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int body_count,
+                                btPersistentManifold** manifolds, int manifold_count,
+                                btTypedConstraint** constraints, int constraint_count,
+                                const btContactSolverInfo& info, btIDebugDraw* debug) override;
+  btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int body_count,
+                                         const btContactSolverInfo& info) override;
+
+ private:
+  bool IsRobotGroundContact(const btPersistentManifold& manifold,
+                            const btContactSolverInfo& info) const;
+  void AddRobotGroundContact(btPersistentManifold& manifold, const btContactSolverInfo& info);
+  btMultiBodySolverConstraint& AddContactRow(btMultiBodyConstraintArray& rows,
+                                             btManifoldPoint& point, int link,
+                                             const btVector3& p_W, const btVector3& direction_W,
+                                             bool friction, int ground_body,
+                                             const btContactSolverInfo& info);
+  bool RowIsOnRobotOnly(const btMultiBodySolverConstraint& row) const;
+  // The non-zero entries of every row's Jacobian, in the order of `rows`.
+  void IndexJacobians(const btMultiBodyConstraintArray& rows, std::vector<SparseRow>& out);
+  // J dv for a row.
+  double Dot(const SparseRow& J, const double* dv) const;
+  // One Gauss-Seidel update of a row; returns the velocity error it removed.
+  double ResolveRow(const btMultiBodySolverConstraint& row, const SparseRow& J);
+  // Both friction rows of a contact, clamped to the friction circle of radius |lower limit|.
+  double ResolveFrictionPair(const btMultiBodySolverConstraint& a, const SparseRow& J_a,
+                             const btMultiBodySolverConstraint& b, const SparseRow& J_b);
+
+  btMultiBody* robot_ = nullptr;
+  MultiBodyMassMatrix mass_;
+  std::vector<int> nonzero_index_;      // dof of each non-zero Jacobian entry
+  std::vector<double> nonzero_value_;
+  std::vector<SparseRow> joint_jacobians_, normal_jacobians_, friction_jacobians_;
+  bool fast_rows_ = false;  // every row of the current solve is on the robot alone
+};
+
+}  // namespace naowalk::sim
