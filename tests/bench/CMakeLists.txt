@@ -1,5 +1,5 @@
 # Benchmarks: plain executables bench_<module>, not registered with ctest (timings are
-# machine-dependent). Each block is self-contained.
+# machine-dependent); tools/bench builds and runs them. Each block is self-contained.
 
 # LIPM trajectory (issue 2): ns per WalkPlan::Sample.
 if(TARGET naowalk_lipm)
@@ -36,7 +36,7 @@ if(TARGET naowalk_ik AND TARGET naowalk_lipm AND orocos_kdl_FOUND)
 endif()
 
 # Simulation (issue 4): physics step of the standing NAO, against pybullet
-# (tests/bench/sim_bench_pybullet.py in build/venv).
+# (tests/bench/sim_bench_pybullet.py in build/venv, where tools/bench installs pybullet).
 if(TARGET naowalk_sim)
   add_executable(bench_sim sim_bench.cpp)
   target_compile_options(bench_sim PRIVATE ${NAOWALK_WARNINGS})

@@ -1,4 +1,5 @@
-# Sourced by tools/walk and tools/test: install missing Debian packages, configure and build.
+# Sourced by tools/walk, tools/test and tools/bench: install missing Debian packages, configure and
+# build (naowalk_build [TARGET ...]: only those targets and what they need; default everything).
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
 
@@ -32,9 +33,10 @@ naowalk_install_packages() {
 
 naowalk_build() {
   mkdir -p "$NAOWALK_BUILD"
-  local log="$NAOWALK_BUILD/build.log"
+  local log="$NAOWALK_BUILD/build.log" targets=()
+  if [[ $# -gt 0 ]]; then targets=(--target "$@"); fi
   if ! { cmake -S "$NAOWALK_ROOT" -B "$NAOWALK_BUILD" -DCMAKE_BUILD_TYPE=Release &&
-         cmake --build "$NAOWALK_BUILD" -j "$(nproc)"; } >"$log" 2>&1; then
+         cmake --build "$NAOWALK_BUILD" -j "$(nproc)" "${targets[@]}"; } >"$log" 2>&1; then
     grep -v -E '^\[ *[0-9]+%\]' "$log" | tail -n 60 >&2
     echo "naowalk: build failed (full log: $log)" >&2
     exit 1

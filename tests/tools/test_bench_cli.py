@@ -1,0 +1,58 @@
+"""tools/bench: its argument checks (one line, exit 2, before any build) and one fast benchmark run
+through it (bench_lipm, ~3 s; built by tools/bench if the build does not have it yet)."""
+import glob
+import os
+import re
+import subprocess
+
+from conftest import BUILD, ROOT, run_tool
+
+NAMES = sorted(os.path.basename(path)[:-len("_bench.cpp")]
+               for path in glob.glob(os.path.join(ROOT, "tests", "bench", "*_bench.cpp")))
+
+
+def _assert_one_line(result, *words):
+    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
+    assert result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("tools/bench: "), result.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
+def _labels(text):
+    """The lines of a benchmark's output with every number blanked (numbers vary run to run)."""
+    return [re.sub(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?", "#", line) for line in text.strip().splitlines()]
+
+
+def test_an_unknown_name_gives_one_line_naming_it_and_the_valid_names():
+    assert "lipm" in NAMES and "sim" in NAMES
+    result = run_tool("bench", "nosuch", timeout=60)
+    _assert_one_line(result, "nosuch", *NAMES)
+    _assert_one_line(run_tool("bench", "lipm", "nosuch", timeout=60), "nosuch")
+
+
+def test_flags_go_after_dashdash_to_a_single_name():
+    _assert_one_line(run_tool("bench", "--steps", "3", timeout=60), "--steps", "--")
+    _assert_one_line(run_tool("bench", "lipm", "sim", "--", "--steps", "3", timeout=60), "single")
+    _assert_one_line(run_tool("bench", "--", "--steps", "3", timeout=60), "single")
+
+
+def test_lipm_runs_under_the_machine_line_and_its_header():
+    result = run_tool("bench", "lipm", timeout=300)
+    assert result.returncode == 0, (result.stdout, result.stderr)
+    lines = result.stdout.splitlines()
+    machine = lines[0]
+    assert machine.startswith("machine: %d cores, " % len(os.sched_getaffinity(0))), machine
+    assert re.search(r"load average \d+\.\d+ \d+\.\d+ \d+\.\d+$", machine), machine
+    with open("/proc/cpuinfo") as stream:
+        models = re.findall(r"^model name\s*: (.*)$", stream.read(), re.MULTILINE)
+    if models:
+        assert models[0] in machine, machine
+    assert lines.count("=== bench_lipm ===") == 1 and sum(l.startswith("machine:") for l in lines) == 1
+    body = "\n".join(lines[lines.index("=== bench_lipm ===") + 1:])
+    direct = subprocess.run([os.path.join(BUILD, "tests", "bench", "bench_lipm")], capture_output=True,
+                            text=True, timeout=120)
+    assert direct.returncode == 0, direct.stdout
+    assert _labels(body) == _labels(direct.stdout)
+    assert "Sample, defaults" in body and re.search(r"\b0 allocations", body)
