@@ -266,7 +266,7 @@ void BulletWorld::Impl::BuildMultiBody() {
           kHardConstraintImpulse));
     }
   }
-  if (!options.reference_solver) solver.SetRobot(body.get());
+  if (!options.reference_solver) solver.SetRobot(body.get(), options.hard_joint_rows_last);
   for (auto& constraint : constraints) {
     if (!options.reference_solver) constraint->UseMassMatrix(&solver.MassMatrix());
     constraint->finalizeMultiDof();
@@ -335,6 +335,9 @@ BulletWorld::BulletWorld(const UrdfModel& model, const WorldOptions& options)
                options.solver_residual);
   RequireInput(options.joint_row_passes >= 1, "joint_row_passes", ">= 1",
                options.joint_row_passes);
+  if (options.reference_solver && options.hard_joint_rows_last) {
+    throw InputError("hard_joint_rows_last needs naowalk's solver, not the reference solver");
+  }
   RequireInput(options.friction >= 0.0, "friction", ">= 0", options.friction);
   RequireFinite("gravity", options.gravity);
   RequireInput(!model.links.empty(), "URDF link count", ">= 1", 0.0);

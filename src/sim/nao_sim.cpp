@@ -31,6 +31,7 @@ WorldOptions ToWorldOptions(const SimOptions& o) {
   w.dt = o.dt;
   w.solver_iterations = o.solver_iterations;
   w.joint_row_passes = o.joint_row_passes;
+  w.hard_joint_rows_last = o.hard_joint_rows_last;
   w.solver_residual = o.solver_residual;
   w.reference_solver = o.reference_solver;
   w.friction = o.friction;

@@ -27,12 +27,21 @@ constexpr int kSpecialContactFlags = BT_CONTACT_FLAG_HAS_CONTACT_CFM |
 // Upper bound of a normal contact impulse, as in Bullet.
 constexpr double kUnboundedImpulse = 1e10;
 
+// v += a x, the inner loop of every row update. Element by element (no reordered sums), so the
+// AVX2 clone, picked at run time where the CPU has it, gives the same bits as the SSE2 default.
+__attribute__((target_clones("avx2", "default"))) void AddScaled(double* __restrict v, double a,
+                                                                const double* __restrict x,
+                                                                int n) {
+  for (int i = 0; i < n; ++i) v[i] += a * x[i];
+}
+
 }  // namespace
 
-void RobotConstraintSolver::SetRobot(btMultiBody* robot) {
+void RobotConstraintSolver::SetRobot(btMultiBody* robot, bool hard_rows_last) {
   NAOWALK_INVARIANT(robot != nullptr && MultiBodyMassMatrix::Supports(*robot),
                     "the fast solver's robot floats and has revolute joints only");
   robot_ = robot;
+  hard_rows_last_ = hard_rows_last;
 }
 
 bool RobotConstraintSolver::IsRobotGroundContact(const btPersistentManifold& manifold,
@@ -86,10 +95,16 @@ void RobotConstraintSolver::convertContacts(btPersistentManifold** manifolds, in
   }
   NAOWALK_INVARIANT((info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) == 0,
                     "joint rows start cold (no articulated warm starting)");
+  hard_rows_.clear();
   for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
     btMultiBodySolverConstraint& row = m_multiBodyNonContactConstraints[i];
     row.m_appliedImpulse = 0.0;
     fast_rows_ = fast_rows_ && RowIsOnRobotOnly(row);
+    const int type = row.m_orgConstraint->getConstraintType();
+    if (hard_rows_last_ &&
+        (type == MULTIBODY_CONSTRAINT_GEAR || type == MULTIBODY_CONSTRAINT_LIMIT)) {
+      hard_rows_.push_back(i);
+    }
   }
   fast_rows_ = fast_rows_ && m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
                m_multiBodySpinningFrictionContactConstraints.size() == 0;
@@ -260,7 +275,7 @@ double RobotConstraintSolver::ResolveRow(const btMultiBodySolverConstraint& row,
   } else {
     row.m_appliedImpulse = sum;
   }
-  dv += delta * response;
+  AddScaled(dv.data(), delta, response.data(), dofs);
   return delta / row.m_jacDiagABInv;
 }
 
@@ -291,8 +306,8 @@ double RobotConstraintSolver::ResolveFrictionPair(const btMultiBodySolverConstra
     a.m_appliedImpulse = clamped_a;
     b.m_appliedImpulse = clamped_b;
   }
-  dv += delta_a * ConstVectorMap(&m_data.m_deltaVelocitiesUnitImpulse[a.m_jacAindex], dofs);
-  dv += delta_b * ConstVectorMap(&m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex], dofs);
+  AddScaled(dv.data(), delta_a, &m_data.m_deltaVelocitiesUnitImpulse[a.m_jacAindex], dofs);
+  AddScaled(dv.data(), delta_b, &m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex], dofs);
   return delta_a / a.m_jacDiagABInv + delta_b / b.m_jacDiagABInv;
 }
 
@@ -348,6 +363,11 @@ btScalar RobotConstraintSolver::solveSingleIteration(int iteration, btCollisionO
                                            friction_jacobians_[static_cast<size_t>(j) + 1]);
       residual = std::max(residual, r * r);
     }
+  }
+  for (const int j : hard_rows_) {
+    const double r = ResolveRow(m_multiBodyNonContactConstraints[j],
+                                joint_jacobians_[static_cast<size_t>(j)]);
+    residual = std::max(residual, r * r);
   }
   if (robot_ != nullptr) robot_->setPosUpdated(false);
   return residual;

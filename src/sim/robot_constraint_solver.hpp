@@ -11,6 +11,9 @@
 //    normal row with erp2 and linear slop, two friction rows in btPlaneSpace1 directions),
 //  - row updates are vectorised dot products and axpys over the robot's velocity vector, and
 //    the robot's velocity change is handed to it once at the end instead of at every update.
+// One addition, on request: the hard joint rows (mimic couplings, active limits: the rows of
+// constraints of type GEAR or LIMIT) are solved once more at the end of every iteration, after
+// the contacts and friction that disturb them.
 // Anything else (another multibody, a dynamic rigid body, contact stiffness, rolling friction,
 // articulated warm starting) falls back to Bullet's own code for that step. Without a robot
 // (SetRobot not called) it is exactly btMultiBodyConstraintSolver: the reference the tests
@@ -33,8 +36,8 @@ class RobotConstraintSolver : public btMultiBodyConstraintSolver {
 
  public:
   // The robot whose rows are built and solved here; it must float and have revolute joints only
-  // (MultiBodyMassMatrix::Supports).
-  void SetRobot(btMultiBody* robot);
+  // (MultiBodyMassMatrix::Supports). hard_rows_last: the extra pass over the hard joint rows.
+  void SetRobot(btMultiBody* robot, bool hard_rows_last);
   // The robot's mass matrix of the current step, for the joint-space rows (multibody_constraints).
   const MultiBodyMassMatrix& MassMatrix() const { return mass_; }
   // Whether the last solve ran entirely on the fast path.
@@ -75,6 +78,8 @@ class RobotConstraintSolver : public btMultiBodyConstraintSolver {
   std::vector<int> nonzero_index_;      // dof of each non-zero Jacobian entry
   std::vector<double> nonzero_value_;
   std::vector<SparseRow> joint_jacobians_, normal_jacobians_, friction_jacobians_;
+  bool hard_rows_last_ = false;
+  std::vector<int> hard_rows_;  // indices of the hard joint rows of the current solve
   bool fast_rows_ = false;  // every row of the current solve is on the robot alone
 };
 

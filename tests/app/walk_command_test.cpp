@@ -120,9 +120,10 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
 
 TEST_CASE("A walk too fast for the robot falls: exit 1, the summary says when, the log reads",
           "[walk]") {
-  // ts <= 0.5 s falls in Bullet (the swing leg's mass is outside the point-mass model).
+  // Short steps fall in Bullet (the swing leg's mass is outside the point-mass model); at ts 0.3 s
+  // the default 3.5 cm steps are a borderline case, 6 cm steps fall within two steps.
   TempDir dir("walk-fall");
-  const Run run = Naowalk(dir, WalkArgs(dir, "--ts 0.3 --td 0.15"));
+  const Run run = Naowalk(dir, WalkArgs(dir, "--ts 0.3 --td 0.15 --sx 0.06"));
   INFO(run.err);
   REQUIRE(run.exit_code == 1);
   const std::string summary = ReadText(dir.File("summary.json"));

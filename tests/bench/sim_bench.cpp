@@ -117,12 +117,13 @@ int main(int argc, char** argv) {
   while (std::fgets(line, sizeof line, peer) != nullptr) {
     // pybullet also prints its URDF merging steps; keep the peer's own lines.
     const std::string text = line;
-    if (text.rfind("pybullet ", 0) == 0) std::printf("  %s", line);
+    if (text.rfind("pybullet ", 0) == 0 && text.rfind("pybullet build time", 0) != 0) {
+      std::printf("  %s", line);
+    }
     std::sscanf(line, "median_us %lf", &theirs);
   }
   if (pclose(peer) != 0 || theirs <= 0.0) {
-    std::printf("pybullet peer did not run (create it: python3 -m venv build/venv && "
-                "build/venv/bin/pip install pybullet numpy)\n");
+    std::printf("pybullet peer did not run (tools/bench sim installs it)\n");
     return 1;
   }
   std::printf("pybullet: median %.1f us/step, real-time factor %.1f\n", theirs,

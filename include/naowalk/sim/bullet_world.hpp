@@ -21,12 +21,18 @@ namespace naowalk::sim {
 struct WorldOptions {
   double dt = 1e-3;                   // physics step, s
   int solver_iterations = 20;         // constraint solver iterations per step
-  int joint_row_passes = 2;           // passes over the joint rows (servos, limits, mimic
+  int joint_row_passes = 1;           // passes over the joint rows (servos, limits, mimic
                                       // couplings) in each iteration, before the contacts
+  // The hard joint rows (mimic couplings, active limits) once more at the end of every
+  // iteration, after the contacts that disturb them (naowalk's solver only; Bullet's own solves
+  // them only before the contacts). Holds the HipYawPitch pair within 1e-4 rad under load with
+  // one joint-row pass, where Bullet's order needs two passes over every joint row.
+  bool hard_joint_rows_last = true;
   double solver_residual = 1e-7;      // the solver stops early below this squared residual
   // false: the robot's rows are built and solved by naowalk's RobotConstraintSolver (Bullet's
-  // equations, responses from one mass-matrix factorization per step); true: by Bullet's own
-  // btMultiBodyConstraintSolver alone (same results to rounding, slower; the reference).
+  // equations, responses from one mass-matrix inversion per step); true: by Bullet's own
+  // btMultiBodyConstraintSolver alone (slower; the reference: with hard_joint_rows_last off the
+  // two agree to rounding).
   bool reference_solver = false;
   double friction = 0.9;              // Coulomb friction between robot and ground
   double gravity = 9.81;              // m/s^2, along -z

@@ -23,7 +23,9 @@ struct SimOptions {
   std::string urdf_path = "urdf/nao.urdf";  // the model (relative to the working directory)
   double dt = 1e-3;                   // physics step, s
   int solver_iterations = 20;         // constraint solver iterations per step
-  int joint_row_passes = 2;           // joint-row passes per iteration (see WorldOptions)
+  int joint_row_passes = 1;           // joint-row passes per iteration (see WorldOptions)
+  bool hard_joint_rows_last = true;   // mimic and limit rows again after the contacts (see
+                                      // WorldOptions)
   double solver_residual = 1e-7;      // the solver stops early below this squared residual
   bool reference_solver = false;      // Bullet's own solver instead of the fast one (WorldOptions)
   double friction = 0.9;              // robot-ground Coulomb friction
