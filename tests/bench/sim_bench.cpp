@@ -1,6 +1,7 @@
-// Physics step time of the standing NAO (naowalk::sim::NaoSim, 1 ms steps) and the same model in
-// pybullet (tests/bench/sim_bench_pybullet.py), run one after the other: median microseconds per
-// step, real-time factor and their ratio. Not a test: it prints numbers.
+// Physics step time of the standing NAO (naowalk::sim::NaoSim, 1 ms steps), of the same world
+// with Bullet's own multibody solver, and of the same model in pybullet
+// (tests/bench/sim_bench_pybullet.py), run one after the other: median microseconds per step,
+// real-time factors and ratios. Not a test: it prints numbers.
 //
 // Usage: build/tests/bench/bench_sim [--steps N] [--iterations N]
 //        [--python PATH] [--no-peer]
@@ -27,7 +28,6 @@ struct Settings {
   int iterations = naowalk::sim::SimOptions{}.solver_iterations;
   std::string python = NAOWALK_BUILD_DIR "/venv/bin/python";
   bool peer = true;
-  bool reference = false;
 };
 
 double Median(std::vector<double> v) {
@@ -52,6 +52,28 @@ void WritePose(const std::string& path, const naowalk::sim::NaoSim& sim) {
   }
 }
 
+struct Measured {
+  double median_us = 0.0;
+  bool fallen = false;
+};
+
+// Median time of one physics step of the standing NAO; writes the pose for the peer if asked.
+Measured MeasureStanding(const naowalk::sim::SimOptions& options, const Settings& s,
+                         const std::string* pose_path) {
+  naowalk::sim::NaoSim sim(options);
+  sim.PlaceStanding(naowalk::sim::StandingLegAngles(sim.Model(), 0.30));
+  if (pose_path != nullptr) WritePose(*pose_path, sim);
+  for (int k = 0; k < s.warmup; ++k) sim.Advance(options.dt);
+  std::vector<double> us(static_cast<size_t>(s.steps));
+  for (int k = 0; k < s.steps; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.Advance(options.dt);
+    const auto t1 = std::chrono::steady_clock::now();
+    us[static_cast<size_t>(k)] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  }
+  return {Median(us), sim.HasFallen()};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,38 +88,32 @@ int main(int argc, char** argv) {
       s.python = argv[++i];
     } else if (arg == "--no-peer") {
       s.peer = false;
-    } else if (arg == "--reference-solver") {
-      s.reference = true;
     } else {
       std::fprintf(stderr,
-                   "usage: bench_sim [--steps N] [--iterations N] [--python PATH] [--no-peer] "
-                   "[--reference-solver]\n");
+                   "usage: bench_sim [--steps N] [--iterations N] [--python PATH] [--no-peer]\n");
       return 2;
     }
   }
   naowalk::sim::SimOptions options;
   options.urdf_path = NAOWALK_SOURCE_DIR "/urdf/nao.urdf";
   options.solver_iterations = s.iterations;
-  options.reference_solver = s.reference;
-  naowalk::sim::NaoSim sim(options);
-  sim.PlaceStanding(naowalk::sim::StandingLegAngles(sim.Model(), 0.30));
   const std::string pose_path = NAOWALK_BUILD_DIR "/sim_bench_pose.txt";
-  WritePose(pose_path, sim);
-
-  for (int k = 0; k < s.warmup; ++k) sim.Advance(options.dt);
-  std::vector<double> us(static_cast<size_t>(s.steps));
-  for (int k = 0; k < s.steps; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    sim.Advance(options.dt);
-    const auto t1 = std::chrono::steady_clock::now();
-    us[static_cast<size_t>(k)] = std::chrono::duration<double, std::micro>(t1 - t0).count();
-  }
-  const double ours = Median(us);
+  const Measured ours = MeasureStanding(options, s, &pose_path);
   std::printf("naowalk NaoSim: standing NAO, %d steps of %.0f ms, %d solver iterations "
-              "(%d joint-row passes)\n",
+              "(%d joint-row pass(es), hard rows last)\n",
               s.steps, options.dt * 1e3, options.solver_iterations, options.joint_row_passes);
-  std::printf("  median %.1f us/step, real-time factor %.1f, fallen %s\n", ours,
-              options.dt * 1e6 / ours, sim.HasFallen() ? "yes" : "no");
+  std::printf("  median %.1f us/step, real-time factor %.1f, fallen %s\n", ours.median_us,
+              options.dt * 1e6 / ours.median_us, ours.fallen ? "yes" : "no");
+  // The same world with Bullet's own multibody solver (the extra hard-row pass is naowalk's).
+  naowalk::sim::SimOptions reference = options;
+  reference.reference_solver = true;
+  reference.hard_joint_rows_last = false;
+  const Measured bullet = MeasureStanding(reference, s, nullptr);
+  std::printf("Bullet's btMultiBodyConstraintSolver on the same world: median %.1f us/step, "
+              "real-time factor %.1f, fallen %s\n",
+              bullet.median_us, options.dt * 1e6 / bullet.median_us, bullet.fallen ? "yes" : "no");
+  std::printf("ratio Bullet's solver / naowalk's solver time per step: %.2f\n",
+              bullet.median_us / ours.median_us);
   if (!s.peer) return 0;
 
   std::ostringstream command;
@@ -128,6 +144,6 @@ int main(int argc, char** argv) {
   }
   std::printf("pybullet: median %.1f us/step, real-time factor %.1f\n", theirs,
               options.dt * 1e6 / theirs);
-  std::printf("ratio pybullet / naowalk time per step: %.2f\n", theirs / ours);
+  std::printf("ratio pybullet / naowalk time per step: %.2f\n", theirs / ours.median_us);
   return 0;
 }
