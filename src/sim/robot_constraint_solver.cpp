@@ -44,8 +44,7 @@ void RobotConstraintSolver::SetRobot(btMultiBody* robot, bool hard_rows_last) {
   hard_rows_last_ = hard_rows_last;
 }
 
-bool RobotConstraintSolver::IsRobotGroundContact(const btPersistentManifold& manifold,
-                                                 const btContactSolverInfo& info) const {
+bool RobotConstraintSolver::IsRobotGroundContact(const btPersistentManifold& manifold) const {
   const auto* link_a = btMultiBodyLinkCollider::upcast(manifold.getBody0());
   const auto* link_b = btMultiBodyLinkCollider::upcast(manifold.getBody1());
   if ((link_a != nullptr) == (link_b != nullptr)) return false;
@@ -53,10 +52,6 @@ bool RobotConstraintSolver::IsRobotGroundContact(const btPersistentManifold& man
   const btCollisionObject* ground = link_a != nullptr ? manifold.getBody1() : manifold.getBody0();
   if (robot_side->m_multiBody != robot_ || !ground->isStaticObject()) return false;
   if (robot_side->hasAnisotropicFriction() || ground->hasAnisotropicFriction()) return false;
-  if (info.m_solverMode & (SOLVER_ENABLE_FRICTION_DIRECTION_CACHING |
-                           SOLVER_USE_ARTICULATED_WARMSTARTING)) {
-    return false;
-  }
   for (int j = 0; j < manifold.getNumContacts(); ++j) {
     const btManifoldPoint& point = manifold.getContactPoint(j);
     if (point.m_contactPointFlags & kSpecialContactFlags) return false;
@@ -69,11 +64,19 @@ bool RobotConstraintSolver::IsRobotGroundContact(const btPersistentManifold& man
 
 void RobotConstraintSolver::convertContacts(btPersistentManifold** manifolds, int count,
                                             const btContactSolverInfo& info) {
-  fast_rows_ = robot_ != nullptr;
-  if (fast_rows_) mass_.Update(*robot_);
+  // The joint rows take their responses from the mass matrix, whichever path builds the rest.
+  if (robot_ != nullptr) mass_.Update(*robot_);
+  constexpr int kModesBuiltByBullet =
+      SOLVER_ENABLE_FRICTION_DIRECTION_CACHING | SOLVER_USE_ARTICULATED_WARMSTARTING;
+  fast_rows_ = robot_ != nullptr && (info.m_solverMode & kModesBuiltByBullet) == 0;
+  hard_rows_.clear();
+  if (!fast_rows_) {
+    btMultiBodyConstraintSolver::convertContacts(manifolds, count, info);
+    return;
+  }
   for (int i = 0; i < count; ++i) {
     btPersistentManifold* manifold = manifolds[i];
-    if (fast_rows_ && IsRobotGroundContact(*manifold, info)) {
+    if (fast_rows_ && IsRobotGroundContact(*manifold)) {
       AddRobotGroundContact(*manifold, info);
       continue;
     }
@@ -86,16 +89,14 @@ void RobotConstraintSolver::convertContacts(btPersistentManifold** manifolds, in
       convertContact(manifold, info);
     }
   }
-  // The joint-space rows (multibody_constraints) take their responses from MassMatrix().
+  // The joint-space rows (multibody_constraints), cold started as Bullet does without
+  // articulated warm starting.
   m_data.m_solverBodyPool = &m_tmpSolverBodyPool;
   m_data.m_fixedBodyId = m_fixedBodyId;
   for (int i = 0; i < m_tmpNumMultiBodyConstraints; ++i) {
     m_tmpMultiBodyConstraints[i]->createConstraintRows(m_multiBodyNonContactConstraints, m_data,
                                                        info);
   }
-  NAOWALK_INVARIANT((info.m_solverMode & SOLVER_USE_ARTICULATED_WARMSTARTING) == 0,
-                    "joint rows start cold (no articulated warm starting)");
-  hard_rows_.clear();
   for (int i = 0; i < m_multiBodyNonContactConstraints.size(); ++i) {
     btMultiBodySolverConstraint& row = m_multiBodyNonContactConstraints[i];
     row.m_appliedImpulse = 0.0;

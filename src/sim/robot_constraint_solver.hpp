@@ -15,7 +15,8 @@
 // constraints of type GEAR or LIMIT) are solved once more at the end of every iteration, after
 // the contacts and friction that disturb them.
 // Anything else (another multibody, a dynamic rigid body, contact stiffness, rolling friction,
-// articulated warm starting) falls back to Bullet's own code for that step. Without a robot
+// articulated warm starting, cached friction directions) falls back to Bullet's own code for
+// that step; the joint rows' responses still come from the mass matrix (the same vectors). Without a robot
 // (SetRobot not called) it is exactly btMultiBodyConstraintSolver: the reference the tests
 // compare with.
 
@@ -54,8 +55,7 @@ class RobotConstraintSolver : public btMultiBodyConstraintSolver {
                                          const btContactSolverInfo& info) override;
 
  private:
-  bool IsRobotGroundContact(const btPersistentManifold& manifold,
-                            const btContactSolverInfo& info) const;
+  bool IsRobotGroundContact(const btPersistentManifold& manifold) const;
   void AddRobotGroundContact(btPersistentManifold& manifold, const btContactSolverInfo& info);
   btMultiBodySolverConstraint& AddContactRow(btMultiBodyConstraintArray& rows,
                                              btManifoldPoint& point, int link,

@@ -79,7 +79,7 @@ TEST_CASE("the reference solver refuses the hard-rows-last pass", "[sim]") {
 // built directly with Bullet; `ours`: RobotConstraintSolver, else btMultiBodyConstraintSolver.
 class SmallWorld {
  public:
-  SmallWorld(bool ours, double rolling_friction) {
+  SmallWorld(bool ours, double rolling_friction, int extra_solver_mode) {
     if (ours) {
       fast_ = new RobotConstraintSolver;
       solver_.reset(fast_);
@@ -89,7 +89,7 @@ class SmallWorld {
     world_ = std::make_unique<btMultiBodyDynamicsWorld>(&dispatcher_, &broadphase_, solver_.get(),
                                                         &config_);
     world_->setGravity(btVector3(0, 0, -9.81));
-    world_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+    world_->getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | extra_solver_mode;
     btRigidBody::btRigidBodyConstructionInfo ground_info(0.0, nullptr, &ground_shape_);
     ground_info.m_startWorldTransform.setIdentity();
     ground_info.m_startWorldTransform.setOrigin(btVector3(0, 0, -0.5));
@@ -154,9 +154,16 @@ double StateDifference(const btMultiBody& a, const btMultiBody& b) {
 
 TEST_CASE("a small multibody falls and settles as with Bullet's solver, fast or fallen back",
           "[sim]") {
-  for (const double rolling : {0.0, 0.01}) {
-    INFO("rolling friction " << rolling);
-    SmallWorld ours(true, rolling), bullet(false, rolling);
+  struct Case {
+    double rolling_friction;
+    int solver_mode;
+    bool fast;
+  };
+  for (const Case c : {Case{0.0, 0, true}, Case{0.01, 0, false},
+                       Case{0.0, SOLVER_USE_ARTICULATED_WARMSTARTING, false}}) {
+    INFO("rolling friction " << c.rolling_friction << ", extra solver mode " << c.solver_mode);
+    SmallWorld ours(true, c.rolling_friction, c.solver_mode);
+    SmallWorld bullet(false, c.rolling_friction, c.solver_mode);
     double worst = 0.0;
     int fast_steps = 0;
     for (int k = 0; k < 600; ++k) {
@@ -167,10 +174,10 @@ TEST_CASE("a small multibody falls and settles as with Bullet's solver, fast or 
     }
     CHECK(ours.Body().getBasePos().z() < 0.06);  // it landed
     CHECK(worst < 1e-9);
-    if (rolling == 0.0) {
+    if (c.fast) {
       CHECK(fast_steps == 600);
     } else {
-      CHECK(fast_steps < 100);  // rolling friction: Bullet's rows whenever the base touches
+      CHECK(fast_steps < 100);  // Bullet's rows whenever the unsupported feature is in play
     }
   }
 }
