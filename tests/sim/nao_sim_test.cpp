@@ -173,6 +173,10 @@ TEST_CASE("the HipYawPitch pair stays coupled within 1e-4 rad under load", "[sim
   CHECK(peak_torque > 1.0);  // N m: the motor really worked against the stance
   CHECK(sim.JointAngle("LHipYawPitch") == Approx(-0.3).margin(0.01));
   CHECK(worst < 1e-4);
+  // The coupling row is the last row solved in every solver iteration (hard_joint_rows_last),
+  // so the pair ends every step exactly coupled; Bullet's order leaves 1.5e-4 rad with one
+  // joint-row pass and 5.5e-5 rad with two.
+  CHECK(worst < 1e-9);
   CHECK(sim.ReferenceLegAngles()[LegOffset(Foot::kRight) + kHipYawPitch] ==
         sim.ReferenceLegAngles()[LegOffset(Foot::kLeft) + kHipYawPitch]);
 }

@@ -25,8 +25,8 @@ struct WorldOptions {
                                       // couplings) in each iteration, before the contacts
   // The hard joint rows (mimic couplings, active limits) once more at the end of every
   // iteration, after the contacts that disturb them (naowalk's solver only; Bullet's own solves
-  // them only before the contacts). Holds the HipYawPitch pair within 1e-4 rad under load with
-  // one joint-row pass, where Bullet's order needs two passes over every joint row.
+  // them only before the contacts). Holds the HipYawPitch pair to 1e-14 rad under load with one
+  // joint-row pass; Bullet's order leaves 1.5e-4 rad with one pass and 5.5e-5 rad with two.
   bool hard_joint_rows_last = true;
   double solver_residual = 1e-7;      // the solver stops early below this squared residual
   // false: the robot's rows are built and solved by naowalk's RobotConstraintSolver (Bullet's
