@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver_row_storage.hpp"
+
 namespace naowalk::sim {
 
 namespace {
@@ -71,15 +73,7 @@ void JointSpaceConstraint::FillRow(btMultiBodySolverConstraint& r, btMultiBodyJa
   r.m_linkA = m_linkA;
   r.m_linkB = -1;
   const int dofs = m_bodyA->getNumDofs() + 6;
-  r.m_deltaVelAindex = m_bodyA->getCompanionId();
-  if (r.m_deltaVelAindex < 0) {
-    r.m_deltaVelAindex = data.m_deltaVelocities.size();
-    m_bodyA->setCompanionId(r.m_deltaVelAindex);
-    data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + dofs);
-  }
-  r.m_jacAindex = data.m_jacobians.size();
-  data.m_jacobians.resize(data.m_jacobians.size() + dofs);
-  data.m_deltaVelocitiesUnitImpulse.resize(data.m_deltaVelocitiesUnitImpulse.size() + dofs);
+  AllocateRowStorage(*m_bodyA, data, r);
   double* J = &data.m_jacobians[r.m_jacAindex];
   double* response = &data.m_deltaVelocitiesUnitImpulse[r.m_jacAindex];
   std::copy(jacobian, jacobian + dofs, J);

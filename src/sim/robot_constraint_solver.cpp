@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "naowalk/common/error.hpp"
+#include "solver_row_storage.hpp"
 
 namespace naowalk::sim {
 
@@ -202,15 +203,7 @@ btMultiBodySolverConstraint& RobotConstraintSolver::AddContactRow(
   const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) / dt;
   const double erp = friction ? info.m_frictionERP : info.m_erp2;
   const int dofs = robot_->getNumDofs() + 6;
-  row.m_deltaVelAindex = robot_->getCompanionId();
-  if (row.m_deltaVelAindex < 0) {
-    row.m_deltaVelAindex = m_data.m_deltaVelocities.size();
-    robot_->setCompanionId(row.m_deltaVelAindex);
-    m_data.m_deltaVelocities.resize(m_data.m_deltaVelocities.size() + dofs);
-  }
-  row.m_jacAindex = m_data.m_jacobians.size();
-  m_data.m_jacobians.resize(m_data.m_jacobians.size() + dofs);
-  m_data.m_deltaVelocitiesUnitImpulse.resize(m_data.m_deltaVelocitiesUnitImpulse.size() + dofs);
+  AllocateRowStorage(*robot_, m_data, row);
   double* jacobian = &m_data.m_jacobians[row.m_jacAindex];
   double* response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
   mass_.ContactJacobian(*robot_, link, p_W, direction_W, jacobian);
