@@ -6,6 +6,19 @@
 #   run:      bash tools/lib/venv.sh [BUILD_DIR]
 set -euo pipefail
 
+# pip install -r REQUIREMENTS into the venv of $NAOWALK_PYTHON, quietly (output in LOG, its tail
+# on failure); on success REQUIREMENTS is copied to STAMP.
+naowalk_pip_install() {
+  local requirements="$1" log="$2" stamp="$3"
+  if ! "$NAOWALK_PYTHON" -m pip install --disable-pip-version-check --no-input -q \
+      -r "$requirements" >"$log" 2>&1; then
+    tail -n 20 "$log" >&2
+    echo "naowalk: pip install -r $requirements failed (full log: $log)" >&2
+    return 1
+  fi
+  cp "$requirements" "$stamp"
+}
+
 naowalk_venv() {
   local root build venv requirements stamp
   root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -20,14 +33,7 @@ naowalk_venv() {
   echo "naowalk: preparing the Python environment $venv" >&2
   mkdir -p "$build"
   python3 -m venv "$venv"
-  local log="$venv/pip.log"
-  if ! "$NAOWALK_PYTHON" -m pip install --disable-pip-version-check --no-input -q \
-      -r "$requirements" >"$log" 2>&1; then
-    tail -n 20 "$log" >&2
-    echo "naowalk: pip install -r $requirements failed (full log: $log)" >&2
-    return 1
-  fi
-  cp "$requirements" "$stamp"
+  naowalk_pip_install "$requirements" "$venv/pip.log" "$stamp"
 }
 
 naowalk_venv_extra() {
@@ -41,14 +47,7 @@ naowalk_venv_extra() {
     return 0
   fi
   echo "naowalk: installing $(basename "$requirements") into $venv" >&2
-  local log="$venv/pip-$(basename "$requirements" .txt).log"
-  if ! "$NAOWALK_PYTHON" -m pip install --disable-pip-version-check --no-input -q \
-      -r "$requirements" >"$log" 2>&1; then
-    tail -n 20 "$log" >&2
-    echo "naowalk: pip install -r $requirements failed (full log: $log)" >&2
-    return 1
-  fi
-  cp "$requirements" "$stamp"
+  naowalk_pip_install "$requirements" "$venv/pip-$(basename "$requirements" .txt).log" "$stamp"
 }
 
 if [[ "${BASH_SOURCE[0]}" == "$0" ]]; then
