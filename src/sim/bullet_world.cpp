@@ -266,9 +266,11 @@ void BulletWorld::Impl::BuildMultiBody() {
           kHardConstraintImpulse));
     }
   }
-  if (!options.reference_solver) solver.SetRobot(body.get(), options.hard_joint_rows_last);
+  // A model the fast solver cannot take (a branch of more than 12 joints) gets Bullet's.
+  const bool fast = !options.reference_solver && MultiBodyMassMatrix::Supports(*body);
+  if (fast) solver.SetRobot(body.get(), options.hard_joint_rows_last);
   for (auto& constraint : constraints) {
-    if (!options.reference_solver) constraint->UseMassMatrix(&solver.MassMatrix());
+    if (fast) constraint->UseMassMatrix(&solver.MassMatrix());
     constraint->finalizeMultiDof();
     world.addMultiBodyConstraint(constraint.get());
   }

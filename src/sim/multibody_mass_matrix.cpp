@@ -22,9 +22,16 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
 
 bool MultiBodyMassMatrix::Supports(const btMultiBody& body) {
   if (body.hasFixedBase()) return false;
+  std::vector<int> branch_size(static_cast<size_t>(body.getNumLinks()), 0);
+  std::vector<int> root(static_cast<size_t>(body.getNumLinks()), 0);
   for (int k = 0; k < body.getNumLinks(); ++k) {
     if (body.getLink(k).m_jointType != btMultibodyLink::eRevolute) return false;
-    if (body.getParent(k) >= k) return false;  // Bullet orders parents first
+    const int parent = body.getParent(k);
+    if (parent >= k) return false;  // Bullet orders parents first
+    root[static_cast<size_t>(k)] = parent < 0 ? k : root[static_cast<size_t>(parent)];
+    if (++branch_size[static_cast<size_t>(root[static_cast<size_t>(k)])] > kMaxBranchDofs) {
+      return false;
+    }
   }
   return true;
 }
@@ -108,8 +115,11 @@ void MultiBodyMassMatrix::FindBranches(const btMultiBody& body) {
     } else {
       branch_of_link[static_cast<size_t>(k)] = branch_of_link[static_cast<size_t>(parent)];
     }
-    branches_[static_cast<size_t>(branch_of_link[static_cast<size_t>(k)])].dofs.push_back(
-        6 + body.getLink(k).m_dofOffset);
+    std::vector<int>& dofs =
+        branches_[static_cast<size_t>(branch_of_link[static_cast<size_t>(k)])].dofs;
+    dofs.push_back(6 + body.getLink(k).m_dofOffset);
+    NAOWALK_INVARIANT(static_cast<int>(dofs.size()) <= kMaxBranchDofs,
+                      "mass matrix branches fit their fixed-capacity blocks (see Supports)");
   }
 }
 

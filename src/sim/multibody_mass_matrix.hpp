@@ -24,7 +24,11 @@ namespace naowalk::sim {
 
 class MultiBodyMassMatrix {
  public:
-  // True when every link of `body` has a revolute joint and the base floats (what Update needs).
+  // Most joints in one branch off the base (the NAO's legs and arms have 6).
+  static constexpr int kMaxBranchDofs = 12;
+
+  // True when the base floats, every link has a revolute joint and no branch off the base has
+  // more than kMaxBranchDofs joints (what Update needs).
   static bool Supports(const btMultiBody& body);
 
   // Recomputes M and M^-1 for the body's current joint positions and base pose (the state
@@ -48,11 +52,14 @@ class MultiBodyMassMatrix {
   using Vec6 = Eigen::Matrix<double, 6, 1>;
 
   // The joints of one branch off the base, with the pieces of M^-1 that involve them.
+  // Branch blocks have at most kMaxBranchDofs rows: small fixed-capacity matrices, no heap.
   struct Branch {
-    using Block6 = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+    using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBranchDofs,
+                                 kMaxBranchDofs>;
+    using Block6 = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxBranchDofs, 6>;
     std::vector<int> dofs;               // columns of M
-    Eigen::MatrixXd B;                   // M(dofs, dofs), then its inverse
-    Eigen::LLT<Eigen::MatrixXd> factor;  // of M(dofs, dofs)
+    Square B;                            // M(dofs, dofs), then its inverse
+    Eigen::LLT<Square> factor;           // of M(dofs, dofs)
     Block6 C;                            // M(dofs, base)
     Block6 X;                            // M(dofs, dofs)^-1 C
     Block6 Y;                            // M^-1(dofs, base) = -X S^-1

@@ -123,17 +123,23 @@ void RobotConstraintSolver::IndexJacobians(const btMultiBodyConstraintArray& row
                                            std::vector<SparseRow>& out) {
   const int dofs = robot_->getNumDofs() + 6;
   out.resize(static_cast<size_t>(rows.size()));
+  size_t count = nonzero_index_.size();
+  nonzero_index_.resize(count + static_cast<size_t>(rows.size() * dofs));
+  nonzero_value_.resize(nonzero_index_.size());
   for (int r = 0; r < rows.size(); ++r) {
     const double* J = &m_data.m_jacobians[rows[r].m_jacAindex];
     SparseRow& sparse = out[static_cast<size_t>(r)];
-    sparse.begin = static_cast<int>(nonzero_index_.size());
+    sparse.begin = static_cast<int>(count);
     for (int i = 0; i < dofs; ++i) {
-      if (J[i] == 0.0) continue;
-      nonzero_index_.push_back(i);
-      nonzero_value_.push_back(J[i]);
+      // Written unconditionally, kept when non-zero: no branch to mispredict.
+      nonzero_index_[count] = i;
+      nonzero_value_[count] = J[i];
+      count += J[i] != 0.0 ? 1 : 0;
     }
-    sparse.end = static_cast<int>(nonzero_index_.size());
+    sparse.end = static_cast<int>(count);
   }
+  nonzero_index_.resize(count);
+  nonzero_value_.resize(count);
 }
 
 double RobotConstraintSolver::Dot(const SparseRow& J, const double* dv) const {

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <sstream>
 
 #include "naowalk/common/error.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
@@ -139,6 +140,45 @@ TEST_CASE("an STL box collides through assimp and rests at its half height", "[s
   for (const ContactPoint& c : world.Contacts()) normal += c.normal_force;
   CHECK(normal == Approx(0.5 * options.gravity).epsilon(1e-3));
   std::filesystem::remove(path);
+}
+
+TEST_CASE("a model with a 13-joint branch runs on Bullet's own solver", "[sim]") {
+  // A box with a 13-link tail: more joints in one branch than naowalk's solver takes, so the
+  // world falls back to Bullet's (and its default options then give Bullet's results exactly).
+  std::ostringstream xml;
+  xml << R"(<?xml version="1.0"?>
+<robot name="tail">
+  <link name="l0"><inertial><mass value="2"/>
+    <inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><geometry><box size="0.2 0.2 0.1"/></geometry></collision></link>)";
+  for (int k = 1; k <= 13; ++k) {
+    xml << "<link name=\"l" << k << "\"><inertial><origin xyz=\"0.02 0 0\"/>"
+        << "<mass value=\"0.05\"/><inertia ixx=\"1e-5\" iyy=\"1e-5\" izz=\"1e-5\" ixy=\"0\" "
+        << "ixz=\"0\" iyz=\"0\"/></inertial></link>"
+        << "<joint name=\"j" << k << "\" type=\"revolute\"><parent link=\"l" << k - 1
+        << "\"/><child link=\"l" << k << "\"/><origin xyz=\"" << (k == 1 ? 0.1 : 0.04)
+        << " 0 0\"/><axis xyz=\"0 1 0\"/>"
+        << "<limit lower=\"-1\" upper=\"1\" velocity=\"5\" effort=\"1\"/></joint>";
+  }
+  xml << "</robot>";
+  const UrdfModel model = ParseUrdfModel(xml.str(), ".", "tail");
+  WorldOptions reference;
+  reference.reference_solver = true;
+  reference.hard_joint_rows_last = false;
+  BulletWorld a(model, WorldOptions{}), b(model, reference);
+  Iso3 X = Iso3::Identity();
+  X.translation() = Vec3(0, 0, 0.1);
+  const std::vector<double> q(model.joints.size(), 0.0);
+  a.SetState(X, q);
+  b.SetState(X, q);
+  for (int k = 0; k < 300; ++k) {
+    a.Step();
+    b.Step();
+  }
+  CHECK(a.LinkPose(0).translation().z() < 0.07);  // it landed
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    CHECK(a.JointPosition(static_cast<int>(j)) == b.JointPosition(static_cast<int>(j)));
+  }
 }
 
 TEST_CASE("fixed and mimic joints have no motor", "[sim]") {

@@ -31,8 +31,16 @@ btQuaternion RandomRotation(std::mt19937_64& rng) {
 std::unique_ptr<btMultiBody> RandomTree(std::mt19937_64& rng, int links) {
   auto body = std::make_unique<btMultiBody>(links, Uniform(rng, 0.5, 3.0),
                                             RandomVector(rng, 0.005, 0.05), false, false);
+  std::vector<int> root(static_cast<size_t>(links)), branch_size(static_cast<size_t>(links), 0);
   for (int k = 0; k < links; ++k) {
-    const int parent = static_cast<int>(std::floor(Uniform(rng, -1.0, k - 1e-9)));
+    int parent = static_cast<int>(std::floor(Uniform(rng, -1.0, k - 1e-9)));
+    // Branches off the base stay within what MultiBodyMassMatrix takes.
+    if (parent >= 0 && branch_size[static_cast<size_t>(root[static_cast<size_t>(parent)])] ==
+                           MultiBodyMassMatrix::kMaxBranchDofs) {
+      parent = -1;
+    }
+    root[static_cast<size_t>(k)] = parent < 0 ? k : root[static_cast<size_t>(parent)];
+    ++branch_size[static_cast<size_t>(root[static_cast<size_t>(k)])];
     btVector3 axis = RandomVector(rng, -1, 1);
     axis.normalize();
     body->setupRevolute(k, Uniform(rng, 0.01, 1.0), RandomVector(rng, 1e-5, 5e-3), parent,
@@ -82,6 +90,23 @@ TEST_CASE("Mass matrix solves agree with Bullet's articulated-body response", "[
   }
   WARN("worst relative difference from Bullet " << worst);
   CHECK(worst < 1e-9);
+}
+
+TEST_CASE("Mass matrix takes branches of up to 12 joints off the base", "[sim]") {
+  for (const int chain : {12, 13}) {
+    btMultiBody body(chain, 1.0, btVector3(0.01, 0.01, 0.01), false, false);
+    for (int k = 0; k < chain; ++k) {
+      body.setupRevolute(k, 0.1, btVector3(1e-4, 1e-4, 1e-4), k - 1, btQuaternion::getIdentity(),
+                         btVector3(0, 1, 0), btVector3(0.05, 0, 0), btVector3(0.05, 0, 0), true);
+    }
+    body.finalizeMultiDof();
+    CHECK(MultiBodyMassMatrix::Supports(body) == (chain <= MultiBodyMassMatrix::kMaxBranchDofs));
+  }
+  btMultiBody fixed(1, 1.0, btVector3(0.01, 0.01, 0.01), /*fixedBase=*/true, false);
+  fixed.setupRevolute(0, 0.1, btVector3(1e-4, 1e-4, 1e-4), -1, btQuaternion::getIdentity(),
+                      btVector3(0, 1, 0), btVector3(0.05, 0, 0), btVector3(0.05, 0, 0), true);
+  fixed.finalizeMultiDof();
+  CHECK_FALSE(MultiBodyMassMatrix::Supports(fixed));
 }
 
 TEST_CASE("Contact Jacobians agree with Bullet's", "[sim]") {

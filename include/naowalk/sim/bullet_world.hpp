@@ -32,7 +32,8 @@ struct WorldOptions {
   // false: the robot's rows are built and solved by naowalk's RobotConstraintSolver (Bullet's
   // equations, responses from one mass-matrix inversion per step); true: by Bullet's own
   // btMultiBodyConstraintSolver alone (slower; the reference: with hard_joint_rows_last off the
-  // two agree to rounding).
+  // two agree to rounding). Models with a branch of more than 12 joints off the root always get
+  // Bullet's (and no hard-rows pass).
   bool reference_solver = false;
   double friction = 0.9;              // Coulomb friction between robot and ground
   double gravity = 9.81;              // m/s^2, along -z
