@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "naowalk/control/plan_check.hpp"
+#include "naowalk/control/sole_clearance.hpp"
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/control/walk_statistics.hpp"
 #include "naowalk/lcm_io/channels.hpp"
@@ -115,6 +116,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   const lipm::WalkPlan plan(run.walk);
   control::Validate(run.controller);
   sim::NaoSim robot(sim_options);  // a missing or bad URDF stops here
+  control::RequireSolesApart(control::CheckSoleClearance(plan, run.controller.cycle_s), run.walk);
   const control::PlanCheck check = control::CheckPlan(plan, run.controller);
   control::RequireReachable(check, run.walk);
   const std::unique_ptr<lcm_io::Publisher> publisher = MakePublisher(outputs);

@@ -188,6 +188,7 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
   };
   const Case cases[] = {
       {"--zc 0.34", "unreachable"},
+      {"--sy 0.03", "the soles overlap by 16 mm"},
       {"--ts -1", "ts must be"},
       {"--no-such-flag", "--no-such-flag"},
       {"--urdf /nonexistent/nao.urdf", "/nonexistent/nao.urdf"},
