@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -64,6 +65,11 @@ void Resolve(WalkFlags& f) {
                f.run.fsr_noise_N);
   f.sim.fsr_noise.sigma = f.run.fsr_noise_N;
   f.sim.fsr_noise.bias_max = f.run.fsr_noise_N;
+  RequireFinite("--fsr-range", f.run.fsr_range_N);
+  RequireInput(f.run.fsr_range_N == 0.0 || (f.run.fsr_range_N >= 1.0 && f.run.fsr_range_N <= 1000.0),
+               "--fsr-range", "0 (no saturation) or in [1, 1000] N", f.run.fsr_range_N);
+  f.sim.fsr_range_max =
+      f.run.fsr_range_N > 0.0 ? f.run.fsr_range_N : std::numeric_limits<double>::infinity();
   RequireFinite("--dt", f.sim.dt);
   RequireInput(f.sim.dt >= 1e-4 && f.sim.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s", f.sim.dt);
   const double steps_per_cycle = c.cycle_s / f.sim.dt;
@@ -129,6 +135,9 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--fsr-noise", f->run.fsr_noise_N,
                   "FSR noise: standard deviation and largest bias per sensor [N]")
+      ->capture_default_str();
+  cmd->add_option("--fsr-range", f->run.fsr_range_N,
+                  "Each FSR saturates at this reading, the sensor's working range [N]; 0: never")
       ->capture_default_str();
   cmd->add_option("--dt", f->sim.dt, "Physics time step [s]")->capture_default_str();
   cmd->add_option("--seed", f->run.seed, "Seed of every random generator")->capture_default_str();

@@ -65,6 +65,7 @@ void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params
       run.controller.angles == control::AngleSource::kReference ? "reference" : "sensor";
   msg.fsr_filter = run.controller.stability.filter_off_ground;
   msg.fsr_noise = run.fsr_noise_N;
+  msg.fsr_range = run.fsr_range_N;
   msg.seed = run.seed;
   msg.urdf = run.urdf;
   msg.version = NAOWALK_VERSION;

@@ -61,7 +61,7 @@ struct NaoSim::Impl {
 
   Impl(const UrdfModel& loaded, const SimOptions& options)
       : world(loaded, ToWorldOptions(options)), model(world.Model()),
-        fsr(options.fsr_noise, options.seed) {}
+        fsr(options.fsr_noise, options.fsr_range_max, options.seed) {}
 
   void ResetHistory();
   void UpdateTruth();

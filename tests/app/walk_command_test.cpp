@@ -102,6 +102,13 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   for (std::size_t i = 1; i < states.size(); ++i) {
     REQUIRE(states[i].utime - states[i - 1].utime == 20000);
   }
+  // The FSRs saturate at their 25 N working range, which the single-support edges reach.
+  double largest_fsr = 0.0;
+  for (const auto& m : stability) {
+    for (const double f : m.fsr) largest_fsr = std::max(largest_fsr, f);
+  }
+  CHECK(params[0].fsr_range == 25.0);
+  CHECK(largest_fsr == 25.0);
   // Measured (FSR) vs ground-truth (contact) CoP in double support: < 5 mm on average.
   double error_sum = 0.0;
   int count = 0;
@@ -193,6 +200,7 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--no-such-flag", "--no-such-flag"},
       {"--urdf /nonexistent/nao.urdf", "/nonexistent/nao.urdf"},
       {"--speed-fraction 2", "speed_fraction must be in (0, 1]"},
+      {"--fsr-range -1", "--fsr-range must be 0 (no saturation) or in [1, 1000] N"},
       {"--angles sideways", "--angles must be reference or sensor"},
   };
   for (const Case& c : cases) {

@@ -51,6 +51,7 @@ inline walk_params_t SampleParams(std::mt19937_64& rng, std::int64_t utime) {
   msg.angles_source = "reference";
   msg.fsr_filter = 0;
   msg.fsr_noise = Uniform(rng, 0.0, 0.5);
+  msg.fsr_range = Uniform(rng, 1.0, 50.0);
   msg.seed = static_cast<std::int64_t>(rng() >> 1);
   msg.urdf = "urdf/nao.urdf";
   msg.version = "0.1.0";

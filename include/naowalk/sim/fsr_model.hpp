@@ -3,8 +3,9 @@
 // Per foot, the 4 readings sum to the foot's normal contact force and their force-weighted centre
 // is the contact centre of pressure whenever that lies inside the sensors' quadrilateral
 // (bilinear weights); a CoP outside it is moved to the nearest point of the quadrilateral in the
-// bilinear parameters. A seeded bias-and-noise model (off by default) reproduces the paper's
-// observation (§4.3) that sensors in the air read a small non-zero force.
+// bilinear parameters. Each reading saturates at the sensor's working range (0-25 N on the NAO).
+// A seeded bias-and-noise model (off by default) reproduces the paper's observation (§4.3) that
+// sensors in the air read a small non-zero force.
 
 #include <array>
 #include <cstdint>
@@ -33,8 +34,9 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
 // The 8 readings, N, from each foot's normal force (N, >= 0) and CoP in its sole frame (m).
 class FsrModel {
  public:
-  // Throws InputError for negative noise figures. Draws the biases from seed.
-  FsrModel(const FsrNoise& noise, std::uint64_t seed);
+  // range_max: the largest reading, N (> 0; infinity for none). Throws InputError for negative
+  // noise figures or a range that is not positive. Draws the biases from seed.
+  FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed);
 
   // Readings for this physics step (advances the noise generator when noise is on).
   FsrForces Read(const std::array<double, 2>& normal_force,
@@ -45,6 +47,7 @@ class FsrModel {
 
  private:
   FsrNoise noise_;
+  double range_max_;
   std::mt19937_64 rng_;
   FsrForces bias_ = FsrForces::Zero();
 };
