@@ -30,7 +30,7 @@ struct RunSettings {
   control::ControllerOptions controller;
   double dt = 1e-3;
   double fsr_noise_N = 0.0;
-  double fsr_range_N = 25.0;  // 0: no saturation
+  double fsr_range_N = 0.0;  // 0: no saturation
   std::int64_t seed = 0;
   std::string urdf;
 };

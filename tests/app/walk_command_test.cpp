@@ -102,13 +102,14 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   for (std::size_t i = 1; i < states.size(); ++i) {
     REQUIRE(states[i].utime - states[i - 1].utime == 20000);
   }
-  // The FSRs saturate at their 25 N working range, which the single-support edges reach.
+  // Unsaturated FSRs by default: at the single-support edges one sensor carries more than the
+  // NAO's 25 N working range (--fsr-range 25 models that; see the test below).
   double largest_fsr = 0.0;
   for (const auto& m : stability) {
     for (const double f : m.fsr) largest_fsr = std::max(largest_fsr, f);
   }
-  CHECK(params[0].fsr_range == 25.0);
-  CHECK(largest_fsr == 25.0);
+  CHECK(params[0].fsr_range == 0.0);
+  CHECK(largest_fsr > 25.0);
   // Measured (FSR) vs ground-truth (contact) CoP in double support: < 5 mm on average.
   double error_sum = 0.0;
   int count = 0;
@@ -123,6 +124,24 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(error_sum / count < 0.005);
   // The summary on stdout is silenced by --quiet.
   CHECK(run.out.empty());
+}
+
+TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[walk]") {
+  TempDir dir("walk-fsr-range");
+  const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --fsr-range 25"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
+      log, naowalk::lcm_io::kParamsChannel);
+  REQUIRE(params.size() == 1);
+  CHECK(params[0].fsr_range == 25.0);
+  double largest_fsr = 0.0;
+  for (const auto& m : naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(
+           log, naowalk::lcm_io::kStabilityChannel)) {
+    for (const double f : m.fsr) largest_fsr = std::max(largest_fsr, f);
+  }
+  CHECK(largest_fsr == 25.0);
 }
 
 TEST_CASE("A walk too fast for the robot falls: exit 1, the summary says when, the log reads",

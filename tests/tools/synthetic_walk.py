@@ -75,7 +75,7 @@ def write(path, seed=3):
     params.control_period, params.dt, params.ik_method = 0.02, 0.001, "lm"
     params.ik_joint_limits, params.speed_fraction, params.measure = True, 0.5, True
     params.z_eps, params.angles_source, params.fsr_filter = Z_EPS, "reference", True
-    params.fsr_noise, params.fsr_range, params.seed = 0.0, 25.0, seed
+    params.fsr_noise, params.fsr_range, params.seed = 0.0, 0.0, seed
     params.urdf, params.version = "urdf/nao.urdf", "synthetic"
     log.write_event(0, "NAOWALK_PARAMS", params.encode())
 

@@ -3,7 +3,7 @@
 // Per foot, the 4 readings sum to the foot's normal contact force and their force-weighted centre
 // is the contact centre of pressure whenever that lies inside the sensors' quadrilateral
 // (bilinear weights); a CoP outside it is moved to the nearest point of the quadrilateral in the
-// bilinear parameters. Each reading saturates at the sensor's working range (0-25 N on the NAO).
+// bilinear parameters. Readings can saturate at a working range (the NAO's is 0-25 N).
 // A seeded bias-and-noise model (off by default) reproduces the paper's observation (§4.3) that
 // sensors in the air read a small non-zero force.
 
