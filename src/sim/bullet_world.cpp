@@ -14,6 +14,7 @@
 #include "naowalk/common/error.hpp"
 #include "naowalk/sim/mesh_loader.hpp"
 #include "naowalk/sim/urdf_kinematics.hpp"
+#include "bullet_conversions.hpp"
 #include "multibody_constraints.hpp"
 #include "robot_constraint_solver.hpp"
 
@@ -33,17 +34,6 @@ constexpr double kGroundHalfThickness = 0.5;
 constexpr double kHullMargin = 0.0005;
 // Impulse bound of the hard constraints (mimic coupling, limits) per step, N m s.
 constexpr double kHardConstraintImpulse = 100.0;
-
-btVector3 ToBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-Vec3 ToEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
-btQuaternion ToBt(const Mat3& R) {
-  const Quat q(R);
-  return btQuaternion(q.x(), q.y(), q.z(), q.w());
-}
-Mat3 ToEigen(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()).toRotationMatrix(); }
-btTransform ToBt(const Iso3& X) {
-  return btTransform(ToBt(Mat3(X.linear())), ToBt(Vec3(X.translation())));
-}
 
 // A rigid body of the multibody: URDF links joined by fixed joints, starting at `anchor`.
 struct Body {

@@ -1,16 +1,11 @@
 #include "multibody_mass_matrix.hpp"
 
+#include "bullet_conversions.hpp"
 #include "naowalk/common/error.hpp"
 
 namespace naowalk::sim {
 
 namespace {
-
-Eigen::Vector3d ToEigen(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-
-Eigen::Matrix3d Rotation(const btQuaternion& q) {
-  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
-}
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
@@ -62,12 +57,12 @@ void MultiBodyMassMatrix::Update(const btMultiBody& body) {
     return I;
   };
   composite_[0] = spatial_inertia(body.getBaseMass(), ToEigen(body.getBaseInertia()),
-                                  Rotation(world_to_local_[0].inverse()), c_base);
+                                  ToEigen(world_to_local_[0].inverse()), c_base);
   for (int k = 0; k < links; ++k) {
     const size_t self = static_cast<size_t>(k) + 1;
     const size_t parent = static_cast<size_t>(body.getParent(k) + 1);
     world_to_local_[self] = body.getParentToLocalRot(k) * world_to_local_[parent];
-    const Eigen::Matrix3d R_W_link = Rotation(world_to_local_[self].inverse());
+    const Eigen::Matrix3d R_W_link = ToEigen(world_to_local_[self].inverse());
     com[self] = com[parent] + R_W_link * ToEigen(body.getRVector(k));
     const btMultibodyLink& link = body.getLink(k);
     composite_[self] =
