@@ -16,6 +16,7 @@
 #include "naowalk/sim/urdf_kinematics.hpp"
 #include "bullet_conversions.hpp"
 #include "multibody_constraints.hpp"
+#include "multibody_poses.hpp"
 #include "robot_constraint_solver.hpp"
 
 namespace naowalk::sim {
@@ -267,22 +268,7 @@ void BulletWorld::Impl::BuildMultiBody() {
 }
 
 void BulletWorld::Impl::UpdateBodyPoses() {
-  const int n = body->getNumLinks();
-  X_W_B.resize(static_cast<size_t>(n) + 1);
-  // World-to-local rotations and CoM positions down the tree (Bullet's own recursion).
-  std::vector<btQuaternion>& world_to_local = scratch_world_to_local;
-  world_to_local.resize(static_cast<size_t>(n) + 1);
-  world_to_local[0] = body->getWorldToBaseRot();
-  X_W_B[0].linear() = ToEigen(world_to_local[0].inverse());
-  X_W_B[0].translation() = ToEigen(body->getBasePos());
-  for (int k = 0; k < n; ++k) {
-    const size_t parent = static_cast<size_t>(body->getParent(k) + 1);
-    const size_t self = static_cast<size_t>(k + 1);
-    world_to_local[self] = body->getParentToLocalRot(k) * world_to_local[parent];
-    X_W_B[self].linear() = ToEigen(world_to_local[self].inverse());
-    X_W_B[self].translation() = X_W_B[parent].translation() +
-                                X_W_B[self].linear() * ToEigen(body->getRVector(k));
-  }
+  MultiBodyPoses(*body, scratch_world_to_local, X_W_B);
 }
 
 void BulletWorld::Impl::CollectContacts() {

@@ -1,6 +1,7 @@
 #include "multibody_mass_matrix.hpp"
 
 #include "bullet_conversions.hpp"
+#include "multibody_poses.hpp"
 #include "naowalk/common/error.hpp"
 
 namespace naowalk::sim {
@@ -37,15 +38,11 @@ void MultiBodyMassMatrix::Update(const btMultiBody& body) {
   M_.setZero(dofs, dofs);
   composite_.resize(static_cast<size_t>(links) + 1);
   motion_.resize(static_cast<size_t>(links));
-  world_to_local_.resize(static_cast<size_t>(links) + 1);
+  MultiBodyPoses(body, world_to_local_, X_W_B_);
 
   // Spatial inertia of every body in W about the world origin, acting on (omega, v_origin):
-  // [I_c + m [c]x [c]x^T, m [c]x; m [c]x^T, m 1]. Poses down the tree as Bullet computes them.
-  Eigen::Vector3d c_base = ToEigen(body.getBasePos());
-  std::vector<Eigen::Vector3d>& com = com_;
-  com.resize(static_cast<size_t>(links) + 1);
-  com[0] = c_base;
-  world_to_local_[0] = body.getWorldToBaseRot();
+  // [I_c + m [c]x [c]x^T, m [c]x; m [c]x^T, m 1].
+  const Eigen::Vector3d c_base = X_W_B_[0].translation();
   auto spatial_inertia = [](double m, const Eigen::Vector3d& principal, const Eigen::Matrix3d& R,
                             const Eigen::Vector3d& c) {
     const Eigen::Matrix3d C = Skew(c);
@@ -57,19 +54,16 @@ void MultiBodyMassMatrix::Update(const btMultiBody& body) {
     return I;
   };
   composite_[0] = spatial_inertia(body.getBaseMass(), ToEigen(body.getBaseInertia()),
-                                  ToEigen(world_to_local_[0].inverse()), c_base);
+                                  X_W_B_[0].linear(), c_base);
   for (int k = 0; k < links; ++k) {
-    const size_t self = static_cast<size_t>(k) + 1;
-    const size_t parent = static_cast<size_t>(body.getParent(k) + 1);
-    world_to_local_[self] = body.getParentToLocalRot(k) * world_to_local_[parent];
-    const Eigen::Matrix3d R_W_link = ToEigen(world_to_local_[self].inverse());
-    com[self] = com[parent] + R_W_link * ToEigen(body.getRVector(k));
+    const Iso3& X_W_link = X_W_B_[static_cast<size_t>(k) + 1];
+    const Eigen::Matrix3d R_W_link = X_W_link.linear();
     const btMultibodyLink& link = body.getLink(k);
-    composite_[self] =
-        spatial_inertia(link.m_mass, ToEigen(link.m_inertiaLocal), R_W_link, com[self]);
+    composite_[static_cast<size_t>(k) + 1] = spatial_inertia(
+        link.m_mass, ToEigen(link.m_inertiaLocal), R_W_link, X_W_link.translation());
     // The joint's motion at the world origin: axis a through the pivot p gives (a, p x a).
     const Eigen::Vector3d a = R_W_link * ToEigen(link.getAxisTop(0));
-    const Eigen::Vector3d p = com[self] - R_W_link * ToEigen(link.m_dVector);
+    const Eigen::Vector3d p = X_W_link.translation() - R_W_link * ToEigen(link.m_dVector);
     motion_[static_cast<size_t>(k)] << a, p.cross(a);
   }
   // Composite rigid bodies: each body plus everything it carries.

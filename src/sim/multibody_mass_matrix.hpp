@@ -20,6 +20,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "naowalk/common/types.hpp"
+
 namespace naowalk::sim {
 
 class MultiBodyMassMatrix {
@@ -73,7 +75,7 @@ class MultiBodyMassMatrix {
   std::vector<Mat6, Eigen::aligned_allocator<Mat6>> composite_;  // per body, world, at origin
   std::vector<Vec6, Eigen::aligned_allocator<Vec6>> motion_;      // per link: its joint's axis
   std::vector<btQuaternion> world_to_local_;
-  std::vector<Eigen::Vector3d> com_;  // per body, W
+  std::vector<Iso3> X_W_B_;  // body poses (CoM, principal axes) in W
   Eigen::Vector3d c_base_ = Eigen::Vector3d::Zero();
 };
 
