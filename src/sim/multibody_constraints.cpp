@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver_row_storage.hpp"
+#include "solver_row.hpp"
 
 namespace naowalk::sim {
 
@@ -78,18 +78,12 @@ void JointSpaceConstraint::FillRow(btMultiBodySolverConstraint& r, btMultiBodyJa
   double* response = &data.m_deltaVelocitiesUnitImpulse[r.m_jacAindex];
   std::copy(jacobian, jacobian + dofs, J);
   mass_->Solve(J, response);
-  double denominator = 0.0;
-  double velocity = 0.0;
-  const double* u = m_bodyA->getVelocityVector();
-  for (int i = 0; i < dofs; ++i) {
-    denominator += J[i] * response[i];
-    velocity += J[i] * u[i];
-  }
-  r.m_jacDiagABInv = denominator > SIMD_EPSILON ? 1.0 / denominator : 0.0;
+  const RowProducts products = ProjectRow(*m_bodyA, J, response);
+  r.m_jacDiagABInv = products.J_response > SIMD_EPSILON ? 1.0 / products.J_response : 0.0;
   r.m_friction = 0.0;
   r.m_appliedImpulse = 0.0;
   r.m_appliedPushImpulse = 0.0;
-  r.m_rhs = (desired_velocity - velocity) * r.m_jacDiagABInv;
+  r.m_rhs = (desired_velocity - products.J_velocity) * r.m_jacDiagABInv;
   r.m_rhsPenetration = 0.0;
   r.m_cfm = 0.0;
   r.m_lowerLimit = lower;

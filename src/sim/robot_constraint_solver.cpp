@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "naowalk/common/error.hpp"
-#include "solver_row_storage.hpp"
+#include "solver_row.hpp"
 
 namespace naowalk::sim {
 
@@ -208,7 +208,6 @@ btMultiBodySolverConstraint& RobotConstraintSolver::AddContactRow(
   const double dt = info.m_timeStep;
   const double cfm = (friction ? info.m_frictionCFM : info.m_globalCfm) / dt;
   const double erp = friction ? info.m_frictionERP : info.m_erp2;
-  const int dofs = robot_->getNumDofs() + 6;
   AllocateRowStorage(*robot_, m_data, row);
   double* jacobian = &m_data.m_jacobians[row.m_jacAindex];
   double* response = &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
@@ -224,10 +223,10 @@ btMultiBodySolverConstraint& RobotConstraintSolver::AddContactRow(
   row.m_angularComponentA.setZero();
   row.m_angularComponentB.setZero();
 
-  const ConstVectorMap J(jacobian, dofs);
-  const double denominator = J.dot(ConstVectorMap(response, dofs)) + cfm;
+  const RowProducts products = ProjectRow(*robot_, jacobian, response);
+  const double denominator = products.J_response + cfm;
   row.m_jacDiagABInv = denominator > SIMD_EPSILON ? info.m_sor / denominator : 0.0;
-  const double relative_velocity = J.dot(ConstVectorMap(robot_->getVelocityVector(), dofs));
+  const double relative_velocity = products.J_velocity;
   row.m_friction = point.m_combinedFriction;
   double velocity_error = -relative_velocity;
   double positional_error = 0.0;
