@@ -132,7 +132,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
 
 
   const double cycle = run.controller.cycle_s;
-  const int cycles = static_cast<int>(std::floor(plan.Duration() / cycle + 1e-9)) + 1;
+  const int cycles = plan.SampleCount(cycle);
   control::WalkController controller(plan, run.controller, check.q_start);
   control::WalkStatistics stats(cycles);
   naowalk::walk_state_t state_msg;

@@ -1,6 +1,5 @@
 #include "naowalk/control/plan_check.hpp"
 
-#include <cmath>
 #include <sstream>
 
 #include "naowalk/common/error.hpp"
@@ -30,8 +29,8 @@ PlanCheck CheckPlan(const lipm::WalkPlan& plan, const ControllerOptions& options
   ik::FootToFootIk ik;
   PlanCheck check;
   LegAngles q = BentKneeGuess();
-  const int cycles = static_cast<int>(std::floor(plan.Duration() / options.cycle_s + 1e-9));
-  for (int k = 0; k <= cycles; ++k) {
+  const int samples = plan.SampleCount(options.cycle_s);
+  for (int k = 0; k < samples; ++k) {
     const double t = k * options.cycle_s;
     const lipm::WalkSample sample = plan.Sample(t);
     const kinematics::FootToFootPoses desired = DesiredPoses(sample);

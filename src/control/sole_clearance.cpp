@@ -1,7 +1,6 @@
 #include "naowalk/control/sole_clearance.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
 #include "naowalk/common/error.hpp"
@@ -34,10 +33,9 @@ constexpr double kTouchTolerance = 1e-9;  // m
 
 SoleClearance CheckSoleClearance(const lipm::WalkPlan& plan, double cycle_s,
                                  const SoleOutline& sole) {
-  RequireInput(cycle_s > 0.0, "cycle_s", "> 0", cycle_s);
   SoleClearance clearance;
-  const int cycles = static_cast<int>(std::floor(plan.Duration() / cycle_s + 1e-9));
-  for (int k = 0; k <= cycles; ++k) {
+  const int samples = plan.SampleCount(cycle_s);
+  for (int k = 0; k < samples; ++k) {
     const lipm::WalkSample sample = plan.Sample(k * cycle_s);
     const double depth =
         OverlapDepth(FootprintAt(sample.p_W_support, sample.support, sole),

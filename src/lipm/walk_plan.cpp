@@ -32,6 +32,11 @@ double WalkPlan::Duration() const {
   return 2.0 * params_.ts + (params_.steps - 2) * (params_.ts + params_.td);
 }
 
+int WalkPlan::SampleCount(double period) const {
+  RequireInput(period > 0.0, "sampling period", "> 0 s", period);
+  return static_cast<int>(std::floor(Duration() / period + 1e-9)) + 1;
+}
+
 void WalkPlan::RequireStep(int step) const {
   if (step < 0 || step >= params_.steps) {
     throw InputError("step must be in [0, " + std::to_string(params_.steps - 1) + "], got " +

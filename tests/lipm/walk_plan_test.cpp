@@ -408,6 +408,10 @@ TEST_CASE("World frame, support frame (eqs. 76-79) and footsteps chain into one 
     CHECK(Diff(FootPosition(last, Foot::kLeft), Vec3(x_end, p.sy, 0)) <= kTol);
     CHECK(Diff(FootPosition(last, Foot::kRight), Vec3(x_end, -p.sy, 0)) <= kTol);
     CHECK(Diff(plan.Duration(), 2 * p.ts + (n - 2) * (p.ts + p.td)) <= 1e-12);
+    // Samples every 20 ms from 0 to Duration(): the last one at most 20 ms before the end.
+    const int samples = plan.SampleCount(0.02);
+    CHECK((samples - 1) * 0.02 <= plan.Duration() + 1e-9);
+    CHECK(samples * 0.02 > plan.Duration() + 1e-9);
 
     const std::vector<Footstep> footsteps = plan.Footsteps();
     REQUIRE(footsteps.size() == static_cast<std::size_t>(n + 2));
@@ -489,4 +493,11 @@ TEST_CASE("Sample allocates nothing", "[lipm]") {
   const long after = g_allocations.load();
   CHECK(after == before);
   CHECK(std::isfinite(sum));
+}
+
+TEST_CASE("The default walk has 826 controller cycles of 20 ms", "[lipm]") {
+  const WalkPlan plan{WalkParams{}};  // 16.5 s: samples at 0, 0.02, ..., 16.5 s
+  CHECK(plan.SampleCount(0.02) == 826);
+  CHECK(plan.SampleCount(16.5) == 2);
+  CHECK_THROWS_AS(plan.SampleCount(0.0), naowalk::InputError);
 }

@@ -78,6 +78,9 @@ class WalkPlan {
   const WalkParams& Params() const { return params_; }
   // Length of the whole walk [s]: 2 ts + (steps - 2)(ts + td).
   double Duration() const;
+  // Number of samples at t = 0, period, 2 period, ... up to Duration() (a sample that lands on
+  // Duration() within 1e-9 periods counts): the controller cycles of a walk. period > 0 [s].
+  int SampleCount(double period) const;
   // Number of steps (= Params().steps).
   int StepCount() const { return params_.steps; }
   // Walk time at which `step` starts [s]. Throws InputError unless 0 <= step < StepCount().
