@@ -65,6 +65,15 @@ std::string WalkArgs(const TempDir& dir, const std::string& extra) {
          "' " + extra;
 }
 
+// The largest FSR reading of a walk's stability messages, N.
+double LargestFsrReading(const std::vector<naowalk::stability_t>& stability) {
+  double largest = 0.0;
+  for (const auto& m : stability) {
+    for (const double f : m.fsr) largest = std::max(largest, f);
+  }
+  return largest;
+}
+
 }  // namespace
 
 TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50 Hz log",
@@ -104,12 +113,8 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   }
   // Unsaturated FSRs by default: at the single-support edges one sensor carries more than the
   // NAO's 25 N working range (--fsr-range 25 models that; see the test below).
-  double largest_fsr = 0.0;
-  for (const auto& m : stability) {
-    for (const double f : m.fsr) largest_fsr = std::max(largest_fsr, f);
-  }
   CHECK(params[0].fsr_range == 0.0);
-  CHECK(largest_fsr > 25.0);
+  CHECK(LargestFsrReading(stability) > 25.0);
   // Measured (FSR) vs ground-truth (contact) CoP in double support: < 5 mm on average.
   double error_sum = 0.0;
   int count = 0;
@@ -136,12 +141,8 @@ TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[
       log, naowalk::lcm_io::kParamsChannel);
   REQUIRE(params.size() == 1);
   CHECK(params[0].fsr_range == 25.0);
-  double largest_fsr = 0.0;
-  for (const auto& m : naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(
-           log, naowalk::lcm_io::kStabilityChannel)) {
-    for (const double f : m.fsr) largest_fsr = std::max(largest_fsr, f);
-  }
-  CHECK(largest_fsr == 25.0);
+  CHECK(LargestFsrReading(naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(
+            log, naowalk::lcm_io::kStabilityChannel)) == 25.0);
 }
 
 TEST_CASE("A walk too fast for the robot falls: exit 1, the summary says when, the log reads",
