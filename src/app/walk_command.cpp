@@ -8,7 +8,6 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <string>
 
@@ -68,8 +67,7 @@ void Resolve(WalkFlags& f) {
   RequireFinite("--fsr-range", f.run.fsr_range_N);
   RequireInput(f.run.fsr_range_N == 0.0 || (f.run.fsr_range_N >= 1.0 && f.run.fsr_range_N <= 1000.0),
                "--fsr-range", "0 (no saturation) or in [1, 1000] N", f.run.fsr_range_N);
-  f.sim.fsr_range_max =
-      f.run.fsr_range_N > 0.0 ? f.run.fsr_range_N : std::numeric_limits<double>::infinity();
+  f.sim.fsr_range_max = f.run.fsr_range_N;
   RequireFinite("--dt", f.sim.dt);
   RequireInput(f.sim.dt >= 1e-4 && f.sim.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s", f.sim.dt);
   const double steps_per_cycle = c.cycle_s / f.sim.dt;

@@ -59,7 +59,7 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
 
 FsrModel::FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed)
     : noise_(noise), range_max_(range_max), rng_(seed) {
-  RequireInput(range_max > 0.0, "fsr range", "> 0 N", range_max);
+  RequireInput(range_max >= 0.0, "fsr range", ">= 0 N (0: no saturation)", range_max);
   RequireInput(noise.bias_max >= 0.0, "fsr noise bias_max", ">= 0", noise.bias_max);
   RequireInput(noise.sigma >= 0.0, "fsr noise sigma", ">= 0", noise.sigma);
   if (noise.bias_max > 0.0) {
@@ -87,7 +87,7 @@ FsrForces FsrModel::Read(const std::array<double, 2>& normal_force,
       out[i] = std::max(0.0, out[i] + bias_[i] + noise);
     }
   }
-  for (int i = 0; i < kFsrCount; ++i) out[i] = std::min(out[i], range_max_);  // saturation
+  if (range_max_ > 0.0) out = out.cwiseMin(range_max_);  // saturation
   return out;
 }
 

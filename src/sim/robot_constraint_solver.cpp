@@ -6,7 +6,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 
@@ -16,9 +15,6 @@
 namespace naowalk::sim {
 
 namespace {
-
-using ConstVectorMap = Eigen::Map<const Eigen::VectorXd>;
-using VectorMap = Eigen::Map<Eigen::VectorXd>;
 
 // Contact-point settings that change Bullet's row formulas; the fast rows implement none of them.
 constexpr int kSpecialContactFlags = BT_CONTACT_FLAG_HAS_CONTACT_CFM |
@@ -260,10 +256,9 @@ bool RobotConstraintSolver::RowIsOnRobotOnly(const btMultiBodySolverConstraint& 
 double RobotConstraintSolver::ResolveRow(const btMultiBodySolverConstraint& row,
                                          const SparseRow& J) {
   const int dofs = robot_->getNumDofs() + 6;
-  VectorMap dv(&m_data.m_deltaVelocities[row.m_deltaVelAindex], dofs);
-  const ConstVectorMap response(&m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex], dofs);
+  double* dv = &m_data.m_deltaVelocities[row.m_deltaVelAindex];
   double delta =
-      row.m_rhs - row.m_appliedImpulse * row.m_cfm - Dot(J, dv.data()) * row.m_jacDiagABInv;
+      row.m_rhs - row.m_appliedImpulse * row.m_cfm - Dot(J, dv) * row.m_jacDiagABInv;
   const double sum = row.m_appliedImpulse + delta;
   if (sum < row.m_lowerLimit) {
     delta = row.m_lowerLimit - row.m_appliedImpulse;
@@ -274,7 +269,7 @@ double RobotConstraintSolver::ResolveRow(const btMultiBodySolverConstraint& row,
   } else {
     row.m_appliedImpulse = sum;
   }
-  AddScaled(dv.data(), delta, response.data(), dofs);
+  AddScaled(dv, delta, &m_data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex], dofs);
   return delta / row.m_jacDiagABInv;
 }
 
@@ -283,12 +278,12 @@ double RobotConstraintSolver::ResolveFrictionPair(const btMultiBodySolverConstra
                                                   const btMultiBodySolverConstraint& b,
                                                   const SparseRow& J_b) {
   const int dofs = robot_->getNumDofs() + 6;
-  VectorMap dv(&m_data.m_deltaVelocities[a.m_deltaVelAindex], dofs);
+  double* dv = &m_data.m_deltaVelocities[a.m_deltaVelAindex];
   // Both rows see the velocities from before either is updated (as Bullet's cone rows).
   double delta_b =
-      b.m_rhs - b.m_appliedImpulse * b.m_cfm - Dot(J_b, dv.data()) * b.m_jacDiagABInv;
+      b.m_rhs - b.m_appliedImpulse * b.m_cfm - Dot(J_b, dv) * b.m_jacDiagABInv;
   double delta_a =
-      a.m_rhs - a.m_appliedImpulse * a.m_cfm - Dot(J_a, dv.data()) * a.m_jacDiagABInv;
+      a.m_rhs - a.m_appliedImpulse * a.m_cfm - Dot(J_a, dv) * a.m_jacDiagABInv;
   const double sum_a = a.m_appliedImpulse + delta_a;
   const double sum_b = b.m_appliedImpulse + delta_b;
   a.m_appliedImpulse = sum_a;
@@ -305,8 +300,8 @@ double RobotConstraintSolver::ResolveFrictionPair(const btMultiBodySolverConstra
     a.m_appliedImpulse = clamped_a;
     b.m_appliedImpulse = clamped_b;
   }
-  AddScaled(dv.data(), delta_a, &m_data.m_deltaVelocitiesUnitImpulse[a.m_jacAindex], dofs);
-  AddScaled(dv.data(), delta_b, &m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex], dofs);
+  AddScaled(dv, delta_a, &m_data.m_deltaVelocitiesUnitImpulse[a.m_jacAindex], dofs);
+  AddScaled(dv, delta_b, &m_data.m_deltaVelocitiesUnitImpulse[b.m_jacAindex], dofs);
   return delta_a / a.m_jacDiagABInv + delta_b / b.m_jacDiagABInv;
 }
 

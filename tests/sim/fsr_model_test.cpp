@@ -1,7 +1,6 @@
 #include "naowalk/sim/fsr_model.hpp"
 
 #include <catch2/catch.hpp>
-#include <limits>
 
 #include "naowalk/common/error.hpp"
 #include "test_support.hpp"
@@ -59,10 +58,10 @@ TEST_CASE("a CoP outside the quadrilateral moves onto its edge", "[sim]") {
   CHECK(w[3] == 0.0);
 }
 
-constexpr double kUnlimited = std::numeric_limits<double>::infinity();
+constexpr double kNoSaturation = 0.0;
 
 TEST_CASE("without noise the readings are the distributed contact forces", "[sim]") {
-  FsrModel model(FsrNoise{}, kUnlimited, 7);
+  FsrModel model(FsrNoise{}, kNoSaturation, 7);
   const Vec2 cop_left(0.01, 0.002);
   const Vec2 cop_right(0.03, -0.004);
   const FsrForces f = model.Read({20.0, 31.0}, {cop_left, cop_right});
@@ -92,9 +91,9 @@ TEST_CASE("the FSR CoP of both feet is eq. 82 over the sensors placed by the sol
 
 TEST_CASE("noise: a foot in the air reads a small positive force, reproducibly", "[sim]") {
   const FsrNoise noise{0.3, 0.05};
-  FsrModel a(noise, kUnlimited, 42);
-  FsrModel b(noise, kUnlimited, 42);
-  FsrModel c(noise, kUnlimited, 43);
+  FsrModel a(noise, kNoSaturation, 42);
+  FsrModel b(noise, kNoSaturation, 42);
+  FsrModel c(noise, kNoSaturation, 43);
   const Vec2 cop(0.02, 0.0);
   for (int i = 0; i < kFsrCount; ++i) {
     CHECK(a.Bias()[i] >= 0.0);
@@ -113,11 +112,11 @@ TEST_CASE("noise: a foot in the air reads a small positive force, reproducibly",
   // The mean air reading is the bias sum (noise averages out, clamping adds a little).
   CHECK(air_sum / reads == Approx(a.Bias().head<4>().sum()).margin(0.1));
   CHECK(air_sum / reads > 0.0);
-  CHECK_THROWS_AS(FsrModel(FsrNoise{-1.0, 0.0}, kUnlimited, 1), InputError);
+  CHECK_THROWS_AS(FsrModel(FsrNoise{-1.0, 0.0}, kNoSaturation, 1), InputError);
 }
 
 TEST_CASE("readings saturate at the sensor's working range", "[sim]") {
-  FsrModel exact(FsrNoise{}, kUnlimited, 7);
+  FsrModel exact(FsrNoise{}, kNoSaturation, 7);
   FsrModel nao(FsrNoise{}, 25.0, 7);
   // The left foot's CoP on its front-left sensor: 40 N there, more than the sensor reads.
   const Vec2 on_sensor = Sensor(Foot::kLeft, 0);
@@ -128,7 +127,7 @@ TEST_CASE("readings saturate at the sensor's working range", "[sim]") {
   CHECK(f_nao[0] == 25.0);
   for (int i = 1; i < kFsrCount; ++i) CHECK(f_nao[i] == f_exact[i]);  // below the range
   CHECK(f_nao.maxCoeff() <= 25.0);
-  CHECK_THROWS_AS(FsrModel(FsrNoise{}, 0.0, 1), InputError);
+  CHECK_THROWS_AS(FsrModel(FsrNoise{}, -1.0, 1), InputError);
 }
 
 }  // namespace

@@ -34,8 +34,8 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
 // The 8 readings, N, from each foot's normal force (N, >= 0) and CoP in its sole frame (m).
 class FsrModel {
  public:
-  // range_max: the largest reading, N (> 0; infinity for none). Throws InputError for negative
-  // noise figures or a range that is not positive. Draws the biases from seed.
+  // range_max: the largest reading, N (0: no saturation). Throws InputError for negative noise
+  // figures or a negative range. Draws the biases from seed.
   FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed);
 
   // Readings for this physics step (advances the noise generator when noise is on).

@@ -3,7 +3,6 @@
 // ALMotion-like joint servos, 8 simulated FSRs and the ground truth. Implements control::Robot.
 
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -33,9 +32,9 @@ struct SimOptions {
   double gravity = 9.81;              // m/s^2
   std::uint64_t seed = 0;             // seeds the FSR noise model
   FsrNoise fsr_noise{};               // off by default
-  // Each FSR reads at most this force, N; infinity (the default): no saturation, each foot's
-  // readings sum to its normal force. The NAO's sensors work over 0-25 N (REFERENCE §5.1).
-  double fsr_range_max = std::numeric_limits<double>::infinity();
+  // Each FSR reads at most this force, N; 0 (the default): no saturation, each foot's readings
+  // sum to its normal force. The NAO's sensors work over 0-25 N (REFERENCE §5.1).
+  double fsr_range_max = 0.0;
   bool quantise_encoders = false;     // measured angles on the encoders' 0.1 degree grid
   // Servo PD gains per joint: stiffness K = effort / servo_full_torque_error, so the PD asks for
   // the full effort at that tracking error; damping D = K x servo_damping_time.
