@@ -19,6 +19,9 @@ enable_testing()
 find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 add_library(naowalk_catch_main STATIC tests/catch_main.cpp)
 target_include_directories(naowalk_catch_main PUBLIC ${CATCH2_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/tests)
+# Replaces global operator new in the binaries that link it (tests/allocation_counter.hpp).
+add_library(naowalk_allocation_counter STATIC tests/allocation_counter.cpp)
+target_include_directories(naowalk_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR}/tests)
 
 # naowalk_module(NAME SOURCES... [DEPS targets...])
 # One library per module: src/<name>/*.cpp, headers in include/naowalk/<name>/.

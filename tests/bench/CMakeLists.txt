@@ -5,7 +5,7 @@
 if(TARGET naowalk_lipm)
   add_executable(bench_lipm lipm_bench.cpp)
   target_compile_options(bench_lipm PRIVATE ${NAOWALK_WARNINGS})
-  target_link_libraries(bench_lipm PRIVATE naowalk_lipm)
+  target_link_libraries(bench_lipm PRIVATE naowalk_lipm naowalk_allocation_counter)
 endif()
 
 # Stability measurement (issue 5): Measure for 8 sensors, ns per call.

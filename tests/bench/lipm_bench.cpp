@@ -3,28 +3,14 @@
 // Exits 1 if a timed loop allocated. Usage: bench_lipm
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <new>
 #include <random>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -43,11 +29,11 @@ Timing Time(Body&& body) {
   std::vector<double> ns(kBatches);
   long allocations = 0;
   for (double& batch_ns : ns) {
-    const long before = g_allocations.load();
+    const long before = naowalk::testing::AllocationCount();
     const auto start = Clock::now();
     for (int i = 0; i < kCallsPerBatch; ++i) body(i);
     const auto stop = Clock::now();
-    allocations += g_allocations.load() - before;
+    allocations += naowalk::testing::AllocationCount() - before;
     batch_ns = std::chrono::duration<double, std::nano>(stop - start).count() / kCallsPerBatch;
   }
   std::nth_element(ns.begin(), ns.begin() + kBatches / 2, ns.end());

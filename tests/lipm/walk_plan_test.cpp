@@ -1,15 +1,15 @@
 #include "naowalk/lipm/walk_plan.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <memory>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <vector>
 
 #include "naowalk/common/error.hpp"
+#include "allocation_counter.hpp"
 #include "test_support.hpp"
 
 using naowalk::Foot;
@@ -21,19 +21,6 @@ using naowalk::lipm::TimeInterval;
 using naowalk::lipm::WalkParams;
 using naowalk::lipm::WalkPlan;
 using naowalk::lipm::WalkSample;
-
-// Counts every allocation of this test executable, to check that Sample() makes none.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -488,11 +475,13 @@ TEST_CASE("Sample picks the step and phase containing t and clamps t", "[lipm]")
 TEST_CASE("Sample allocates nothing", "[lipm]") {
   const WalkPlan plan{WalkParams{}};
   double sum = 0;
-  const long before = g_allocations.load();
+  const long before = naowalk::testing::AllocationCount();
   for (int i = 0; i <= 10000; ++i) sum += plan.Sample(plan.Duration() * i / 10000).p_W_torso.x();
-  const long after = g_allocations.load();
+  const long after = naowalk::testing::AllocationCount();
   CHECK(after == before);
   CHECK(std::isfinite(sum));
+  const auto probe = std::make_unique<double>(sum);  // the counter does count in this binary
+  CHECK(naowalk::testing::AllocationCount() == after + 1);
 }
 
 TEST_CASE("The default walk has 826 controller cycles of 20 ms", "[lipm]") {

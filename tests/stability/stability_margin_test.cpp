@@ -1,11 +1,9 @@
 #include "naowalk/stability/stability_margin.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdlib>
-#include <new>
+#include <memory>
 #include <set>
 #include <utility>
 #include <vector>
@@ -15,29 +13,8 @@
 #include "naowalk/stability/convex_hull.hpp"
 #include "naowalk/stability/polygon_distance.hpp"
 #include "naowalk/stability/sensor_positions.hpp"
+#include "allocation_counter.hpp"
 #include "test_support.hpp"
-
-// Every heap allocation of this test program is counted, to show that Measure makes none.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  ++g_allocations;
-  const auto alignment = static_cast<std::size_t>(align);
-  const std::size_t rounded = (std::max<std::size_t>(size, 1) + alignment - 1) / alignment * alignment;
-  if (void* p = std::aligned_alloc(alignment, rounded)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using naowalk::Foot;
 using naowalk::FsrForces;
@@ -256,11 +233,13 @@ TEST_CASE("Measure makes no heap allocation", "[stability]") {
   FsrForces f;
   f << 20, 15, 18, 12, 4, 3, 5, 2;
   double sink = 0.0;
-  const long before = g_allocations.load();
+  const long before = naowalk::testing::AllocationCount();
   for (int i = 0; i < 1000; ++i) sink += Measure(p, f, MeasureOptions{}).margin_m;
-  const long after = g_allocations.load();
+  const long after = naowalk::testing::AllocationCount();
   CHECK(after == before);
   CHECK(std::isfinite(sink));
+  const auto probe = std::make_unique<double>(sink);  // the counter does count in this binary
+  CHECK(naowalk::testing::AllocationCount() == after + 1);
 }
 
 TEST_CASE("Measure rejects bad options, forces and positions", "[stability]") {
