@@ -21,8 +21,10 @@ def _assert_one_line(result, *words):
 
 
 def _labels(text):
-    """The lines of a benchmark's output with every number blanked (numbers vary run to run)."""
-    return [re.sub(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?", "#", line) for line in text.strip().splitlines()]
+    """The lines of a benchmark's output with every number blanked and spaces collapsed: numbers, and so
+    the padding that aligns them in columns, vary run to run."""
+    blanked = (re.sub(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?", "#", line) for line in text.strip().splitlines())
+    return [" ".join(line.split()) for line in blanked]
 
 
 def test_an_unknown_name_gives_one_line_naming_it_and_the_valid_names():
