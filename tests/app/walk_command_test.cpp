@@ -306,14 +306,23 @@ TEST_CASE("SIGINT during a walk leaves a log that decodes to its last complete m
           log.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  // Interrupt once the walk is under way (~40 cycles logged at ~1.4 kB each), however slow the
+  // machine is to start it; --realtime keeps it far from its end.
+  const std::string log_path = dir.File("walk.lcmlog");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  std::error_code size_error;
+  while (std::chrono::steady_clock::now() < deadline) {
+    const auto size = std::filesystem::file_size(log_path, size_error);
+    if (!size_error && size > 60000) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   REQUIRE(kill(child, SIGINT) == 0);
   int status = 0;
   REQUIRE(waitpid(child, &status, 0) == child);
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 130);
   // The whole file decodes: no truncated tail, every state message complete.
-  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+  const auto log = naowalk::lcm_io::ReadLog(log_path);
   const auto states =
       naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
   CHECK(states.size() > 10);
