@@ -14,6 +14,7 @@
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/sim/standing_pose.hpp"
+#include "physics_options.hpp"
 
 namespace naowalk::app {
 
@@ -26,8 +27,9 @@ constexpr double kSettleTime = 0.1;
 
 struct StandSettings {
   double duration = 10.0;
-  std::string urdf = "urdf/nao.urdf";
   std::string out = "out";
+  sim::SimOptions sim;
+  PhysicsFlags physics;
 };
 
 // What the stand run measured.
@@ -43,7 +45,8 @@ struct StandSummary {
   long samples = 0;
 };
 
-StandSummary RunStand(const StandSettings& settings, const sim::SimOptions& options) {
+StandSummary RunStand(const StandSettings& settings) {
+  const sim::SimOptions& options = settings.sim;
   RequireInput(settings.duration > kSettleTime, "--duration", "> 0.1 s", settings.duration);
   sim::NaoSim robot(options);
   robot.PlaceStanding(sim::StandingLegAngles(robot.Model(), kStandingHeight));
@@ -82,7 +85,9 @@ void WriteJson(const std::string& path, const StandSummary& s, const sim::SimOpt
   out << "{\n"
       << "  \"duration_s\": " << s.duration_s << ",\n"
       << "  \"dt_s\": " << o.dt << ",\n"
+      << "  \"solver\": \"" << SolverName(o) << "\",\n"
       << "  \"solver_iterations\": " << o.solver_iterations << ",\n"
+      << "  \"friction\": " << o.friction << ",\n"
       << "  \"torso_height_m\": " << kStandingHeight << ",\n"
       << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n"
       << "  \"torso_drift_m\": " << s.torso_drift_m << ",\n"
@@ -102,17 +107,19 @@ void RegisterStandCommand(CLI::App& root, int& exit_code) {
       "stand", "Place the simulated NAO in the standing pose and let it hold it.");
   auto settings = std::make_shared<StandSettings>();
   stand->add_option("--duration", settings->duration, "simulated time, s")->capture_default_str();
-  stand->add_option("--urdf", settings->urdf, "the robot model")->capture_default_str();
+  stand->add_option("--urdf", settings->sim.urdf_path, "the robot model")->capture_default_str();
   stand->add_option("--out", settings->out, "output folder for stand.json")->capture_default_str();
+  AddPhysicsOptions(*stand, settings->sim, settings->physics);
   stand->callback([settings, &exit_code] {
-    sim::SimOptions options;
-    options.urdf_path = settings->urdf;
-    const StandSummary s = RunStand(*settings, options);
+    ResolvePhysicsOptions(settings->physics, settings->sim);
+    const sim::SimOptions& options = settings->sim;
+    const StandSummary s = RunStand(*settings);
     std::filesystem::create_directories(settings->out);
     const std::string json = (std::filesystem::path(settings->out) / "stand.json").string();
     WriteJson(json, s, options);
-    std::printf("stand: %.3f s simulated, %.0f ms steps, %d solver iterations\n", s.duration_s,
-                options.dt * 1e3, options.solver_iterations);
+    std::printf("stand: %.3f s simulated, %.3g ms steps, %s solver, %d iterations, friction %.3g\n",
+                s.duration_s, options.dt * 1e3, SolverName(options).c_str(),
+                options.solver_iterations, options.friction);
     std::printf("fell: %s\n", s.fell ? "yes" : "no");
     std::printf("torso drift: %.3f mm\n", s.torso_drift_m * 1e3);
     std::printf("sum of FSRs / (m g = %.3f N): %.4f .. %.4f\n", s.weight_n, s.fsr_ratio_min,

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/ik/ik_method.hpp"
+#include "physics_options.hpp"
 #include "video_options.hpp"
 #include "walk_params_options.hpp"
 #include "walk_run.hpp"
@@ -30,6 +31,9 @@ extern "C" void OnSigint(int) { g_stop = 1; }
 struct WalkFlags {
   RunSettings run;
   sim::SimOptions sim;
+  PhysicsFlags physics;
+  double fsr_noise_N = 0.0;  // --fsr-noise: sigma and largest bias
+  std::int64_t seed = 0;
   WalkOutputs outputs;
   std::string config;  // read before parsing (config_file.hpp); kept for --help
   std::string out_dir = "out";
@@ -59,23 +63,21 @@ void Resolve(WalkFlags& f) {
     throw InputError("--timing must be wall or off, got '" + f.timing + "'");
   }
   c.time_cycles = f.timing == "wall";
-  RequireFinite("--fsr-noise", f.run.fsr_noise_N);
-  RequireInput(f.run.fsr_noise_N >= 0.0 && f.run.fsr_noise_N <= 5.0, "--fsr-noise", "in [0, 5] N",
-               f.run.fsr_noise_N);
-  f.sim.fsr_noise.sigma = f.run.fsr_noise_N;
-  f.sim.fsr_noise.bias_max = f.run.fsr_noise_N;
-  RequireFinite("--fsr-range", f.run.fsr_range_N);
-  RequireInput(f.run.fsr_range_N == 0.0 || (f.run.fsr_range_N >= 1.0 && f.run.fsr_range_N <= 1000.0),
-               "--fsr-range", "0 (no saturation) or in [1, 1000] N", f.run.fsr_range_N);
-  f.sim.fsr_range_max = f.run.fsr_range_N;
-  RequireFinite("--dt", f.sim.dt);
-  RequireInput(f.sim.dt >= 1e-4 && f.sim.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s", f.sim.dt);
+  RequireFinite("--fsr-noise", f.fsr_noise_N);
+  RequireInput(f.fsr_noise_N >= 0.0 && f.fsr_noise_N <= 5.0, "--fsr-noise", "in [0, 5] N",
+               f.fsr_noise_N);
+  f.sim.fsr_noise.sigma = f.fsr_noise_N;
+  f.sim.fsr_noise.bias_max = f.fsr_noise_N;
+  const double range = f.sim.fsr_range_max;
+  RequireFinite("--fsr-range", range);
+  RequireInput(range == 0.0 || (range >= 1.0 && range <= 1000.0), "--fsr-range",
+               "0 (no saturation) or in [1, 1000] N", range);
+  ResolvePhysicsOptions(f.physics, f.sim);
   const double steps_per_cycle = c.cycle_s / f.sim.dt;
   RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
                "a divisor of the 0.02 s control period", f.sim.dt);
-  f.run.dt = f.sim.dt;
-  f.sim.seed = static_cast<std::uint64_t>(f.run.seed);
-  f.run.urdf = f.sim.urdf_path;
+  RequireInput(f.seed >= 0, "--seed", ">= 0", static_cast<double>(f.seed));
+  f.sim.seed = static_cast<std::uint64_t>(f.seed);
   f.outputs.progress = !f.quiet && isatty(STDERR_FILENO);
   if (f.video.Wanted()) f.outputs.video = ToWalkVideoOptions(f.video, c.cycle_s);
 }
@@ -131,14 +133,14 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--fsr-filter", f->fsr_filter,
                   "on: sensors not on the ground get zero weight in the CoP (paper Fig. 10)")
       ->capture_default_str();
-  cmd->add_option("--fsr-noise", f->run.fsr_noise_N,
+  cmd->add_option("--fsr-noise", f->fsr_noise_N,
                   "FSR noise: standard deviation and largest bias per sensor [N]")
       ->capture_default_str();
-  cmd->add_option("--fsr-range", f->run.fsr_range_N,
+  cmd->add_option("--fsr-range", f->sim.fsr_range_max,
                   "Each FSR saturates at this reading, the sensor's working range [N]; 0: never")
       ->capture_default_str();
-  cmd->add_option("--dt", f->sim.dt, "Physics time step [s]")->capture_default_str();
-  cmd->add_option("--seed", f->run.seed, "Seed of every random generator")->capture_default_str();
+  AddPhysicsOptions(*cmd, f->sim, f->physics);
+  cmd->add_option("--seed", f->seed, "Seed of every random generator")->capture_default_str();
   cmd->add_option("--urdf", f->sim.urdf_path, "Robot model")->capture_default_str();
   cmd->add_option("--log", f->outputs.log_path, "LCM event log to write (simulated time stamps)")
       ->capture_default_str();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics_options.hpp"
+
 namespace naowalk::app {
 
 namespace {
@@ -43,7 +45,8 @@ std::int8_t StabilityStatus(const stability::StabilityResult& result) {
 
 std::int64_t ToUtime(double t_s) { return std::llround(t_s * 1e6); }
 
-void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params_t& msg) {
+void FillParams(const RunSettings& run, const sim::SimOptions& sim, std::int64_t utime,
+                naowalk::walk_params_t& msg) {
   msg.utime = utime;
   msg.sx = run.walk.sx;
   msg.sy = run.walk.sy;
@@ -55,7 +58,7 @@ void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params
   msg.g = run.walk.g;
   msg.steps = run.walk.steps;
   msg.control_period = run.controller.cycle_s;
-  msg.dt = run.dt;
+  msg.dt = sim.dt;
   msg.ik_method = ik::ToString(run.controller.ik_method);
   msg.ik_joint_limits = run.controller.ik.respect_joint_limits;
   msg.speed_fraction = run.controller.speed_fraction;
@@ -64,10 +67,13 @@ void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params
   msg.angles_source =
       run.controller.angles == control::AngleSource::kReference ? "reference" : "sensor";
   msg.fsr_filter = run.controller.stability.filter_off_ground;
-  msg.fsr_noise = run.fsr_noise_N;
-  msg.fsr_range = run.fsr_range_N;
-  msg.seed = run.seed;
-  msg.urdf = run.urdf;
+  msg.fsr_noise = sim.fsr_noise.sigma;
+  msg.fsr_range = sim.fsr_range_max;
+  msg.seed = static_cast<std::int64_t>(sim.seed);
+  msg.solver = SolverName(sim);
+  msg.solver_iterations = sim.solver_iterations;
+  msg.friction = sim.friction;
+  msg.urdf = sim.urdf_path;
   msg.version = NAOWALK_VERSION;
 }
 

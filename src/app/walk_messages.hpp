@@ -7,6 +7,7 @@
 #include <string>
 
 #include "naowalk/control/walk_controller.hpp"
+#include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/controller_timing_t.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
@@ -24,21 +25,18 @@ struct CycleTruth {
   double margin_m = 0.0;              // contact CoP to the edge of the soles in contact, m
 };
 
-// The run's settings as published once on NAOWALK_PARAMS.
+// The plan and the controller of a run (the simulation's settings are sim::SimOptions).
 struct RunSettings {
   lipm::WalkParams walk;
   control::ControllerOptions controller;
-  double dt = 1e-3;
-  double fsr_noise_N = 0.0;
-  double fsr_range_N = 0.0;  // 0: no saturation
-  std::int64_t seed = 0;
-  std::string urdf;
 };
 
 // Simulated seconds -> LCM utime (µs), rounded to the nearest µs.
 std::int64_t ToUtime(double t_s);
 
-void FillParams(const RunSettings& run, std::int64_t utime, naowalk::walk_params_t& msg);
+// The run's settings as published once on NAOWALK_PARAMS.
+void FillParams(const RunSettings& run, const sim::SimOptions& sim, std::int64_t utime,
+                naowalk::walk_params_t& msg);
 void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
                const CycleTruth& truth, std::int64_t utime, naowalk::walk_state_t& msg);
 void FillStability(const control::CycleRecord& record, const CycleTruth& truth,

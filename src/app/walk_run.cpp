@@ -121,7 +121,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   control::RequireReachable(check, run.walk);
   const std::unique_ptr<lcm_io::Publisher> publisher = MakePublisher(outputs);
   naowalk::walk_params_t params_msg;
-  FillParams(run, 0, params_msg);  // configured at simulated time 0
+  FillParams(run, sim_options, 0, params_msg);  // configured at simulated time 0
   lcm_io::Publish(*publisher, lcm_io::kParamsChannel, params_msg);
   VideoTap video(outputs, plan);  // a missing ffmpeg stops here, before the walk
 
@@ -129,7 +129,6 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   robot.PlaceStanding(check.q_start);
   robot.Advance(kHoldS);
   const double x0 = robot.Truth().X_W_torso.translation().x();
-
 
   const double cycle = run.controller.cycle_s;
   const int cycles = plan.SampleCount(cycle);

@@ -20,6 +20,14 @@ grep -q "^fell: no" "$tmp/stand.txt" || fail "stand: $(cat "$tmp/stand.txt")"
 grep -q '"fell": false' "$tmp/out/stand.json" || fail "stand.json: fell"
 grep -q '"duration_s": 0.5,' "$tmp/out/stand.json" || fail "stand.json: duration"
 
+"$naowalk" stand --duration 0.5 --solver bullet --solver-iterations 30 --friction 0.5 --dt 0.0005 \
+  --out "$tmp/bullet" >"$tmp/bullet.txt"
+grep -q "^stand: 0.500 s simulated, 0.5 ms steps, bullet solver, 30 iterations, friction 0.5$" \
+  "$tmp/bullet.txt" || fail "stand --solver bullet: $(head -1 "$tmp/bullet.txt")"
+grep -q "^fell: no" "$tmp/bullet.txt" || fail "stand --solver bullet: $(cat "$tmp/bullet.txt")"
+grep -q '"solver": "bullet",' "$tmp/bullet/stand.json" || fail "stand.json: solver"
+grep -q '"samples": 801' "$tmp/bullet/stand.json" || fail "stand.json: 0.5 ms steps"
+
 expect_error() {
   local message="$1"
   shift
@@ -30,4 +38,7 @@ expect_error() {
 }
 expect_error "naowalk: URDF file '$tmp/none.urdf' does not exist" info --urdf "$tmp/none.urdf"
 expect_error "naowalk: --duration must be > 0.1 s, got 0" stand --duration 0 --out "$tmp/out"
+expect_error "naowalk: --solver must be naowalk or bullet, got 'ode'" stand --solver ode
+expect_error "naowalk: --friction must be in [0, 5], got -1" stand --friction -1
+expect_error "naowalk: --dt must be in [0.0001, 0.005] s, got 0.01" stand --dt 0.01
 echo "sim_cli_test: ok"

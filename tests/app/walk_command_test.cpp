@@ -145,6 +145,53 @@ TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[
             log, naowalk::lcm_io::kStabilityChannel)) == 25.0);
 }
 
+TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-iterations, --friction",
+          "[walk]") {
+  struct Walk {
+    naowalk::walk_params_t params;
+    naowalk::walk_state_t last_state;
+    double distance_m = 0.0;
+  };
+  const auto walk = [](const std::string& name, const std::string& flags) {
+    TempDir dir("walk-physics-" + name);
+    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off " + flags));
+    INFO(flags << ": " << run.err);
+    REQUIRE(run.exit_code == 0);
+    const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+    const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
+        log, naowalk::lcm_io::kParamsChannel);
+    const auto states =
+        naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
+    REQUIRE(params.size() == 1);
+    REQUIRE_FALSE(states.empty());
+    return Walk{params[0], states.back(),
+                JsonNumber(ReadText(dir.File("summary.json")), "distance_m")};
+  };
+  const Walk standard = walk("standard", "");
+  CHECK(standard.params.solver == "naowalk");
+  CHECK(standard.params.solver_iterations == 20);
+  CHECK(standard.params.friction == 0.9);
+  CHECK(standard.distance_m > 0.1);
+
+  // Bullet's own solver walks the same plan, to within millimetres but not bit for bit.
+  const Walk bullet = walk("bullet", "--solver bullet --solver-iterations 30 --friction 0.7");
+  CHECK(bullet.params.solver == "bullet");
+  CHECK(bullet.params.solver_iterations == 30);
+  CHECK(bullet.params.friction == 0.7);
+  double torso_difference = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    torso_difference = std::max(
+        torso_difference, std::abs(bullet.last_state.p_W_torso[i] - standard.last_state.p_W_torso[i]));
+  }
+  CHECK(torso_difference > 0.0);
+  CHECK(torso_difference < 0.01);
+
+  // Without friction no horizontal force acts on the robot: its feet slide and it stays put.
+  const Walk frictionless = walk("frictionless", "--friction 0");
+  CHECK(frictionless.params.friction == 0.0);
+  CHECK(std::abs(frictionless.distance_m) < 0.005);
+}
+
 TEST_CASE("A walk too fast for the robot falls: exit 1, the summary says when, the log reads",
           "[walk]") {
   // Short steps fall in Bullet (the swing leg's mass is outside the point-mass model); at ts 0.3 s
@@ -222,6 +269,11 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--speed-fraction 2", "speed_fraction must be in (0, 1]"},
       {"--fsr-range -1", "--fsr-range must be 0 (no saturation) or in [1, 1000] N"},
       {"--angles sideways", "--angles must be reference or sensor"},
+      {"--solver ode", "--solver must be naowalk or bullet, got 'ode'"},
+      {"--solver-iterations 0", "--solver-iterations must be in [1, 1000]"},
+      {"--friction 6", "--friction must be in [0, 5]"},
+      {"--dt 0.003", "--dt must be a divisor of the 0.02 s control period"},
+      {"--seed -1", "--seed must be >= 0"},
   };
   for (const Case& c : cases) {
     const Run run = Naowalk(dir, WalkArgs(dir, c.args));

@@ -53,6 +53,9 @@ inline walk_params_t SampleParams(std::mt19937_64& rng, std::int64_t utime) {
   msg.fsr_noise = Uniform(rng, 0.0, 0.5);
   msg.fsr_range = Uniform(rng, 1.0, 50.0);
   msg.seed = static_cast<std::int64_t>(rng() >> 1);
+  msg.solver = rng() % 2 ? "naowalk" : "bullet";
+  msg.solver_iterations = static_cast<std::int32_t>(rng() % 100) + 1;
+  msg.friction = Uniform(rng, 0.0, 2.0);
   msg.urdf = "urdf/nao.urdf";
   msg.version = "0.1.0";
   return msg;

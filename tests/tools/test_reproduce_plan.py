@@ -7,7 +7,8 @@ from naowalk_tools.errors import ToolError
 
 BASE = {"sx": 0.035, "sy": 0.05, "ts": 1.5, "td": 0.75, "zc": 0.30, "zm": 0.05, "y-off": 0.016, "steps": 8,
         "ik": "lm", "speed-fraction": 0.5, "measure": True, "z-eps": 0.01, "angles": "reference",
-        "fsr-filter": True, "fsr-noise": 0.0, "fsr-range": 0.0, "dt": 0.001, "seed": 1}
+        "fsr-filter": True, "fsr-noise": 0.0, "fsr-range": 0.0, "dt": 0.001, "solver": "naowalk",
+        "solver-iterations": 20, "friction": 0.9, "seed": 1}
 
 
 def test_every_figure_of_the_sections_is_there():
@@ -64,3 +65,15 @@ def test_figure_selection():
     assert [f.number for f in reproduce.select_figures(figures, "15, 10")] == ["10", "15"]
     with pytest.raises(ToolError, match="--figures"):
         reproduce.select_figures(figures, "9")
+
+
+def test_walk_flags_go_to_every_run_before_its_own_settings():
+    args, walk_flags = reproduce.parse_args(["--quick", "--solver", "bullet", "--g", "9.8"])
+    assert args.quick and walk_flags == ["--solver", "bullet", "--g", "9.8"]
+    plan = reproduce.Plan(dict(BASE, solver="bullet"), experiments.figures(BASE))
+    for spec in plan.specs(False, walk_flags) + plan.specs(True, walk_flags):
+        assert spec.flags[:4] == walk_flags, spec.name
+        # The run's own settings come after and so win (CLI11 keeps a repeated flag's last value).
+        assert spec.flags[spec.flags.index("--solver", 4) + 1] == "bullet", spec.name
+    with pytest.raises(ToolError, match="--log is set per run"):
+        reproduce.parse_args(["--log", "x.lcmlog"])

@@ -1,11 +1,13 @@
 """tools/reproduce [--out DIR] [--quick] [--steps N] [--figures 10,15,...] [--jobs N]
-[--naowalk PATH]: runs the experiments of the paper's §4.3-4.5 (Figures 10-24) in simulation and
+[--naowalk PATH] [WALK FLAGS]: runs the experiments of the paper's §4.3-4.5 (Figures 10-24) in simulation and
 writes DIR/REPORT.md with every figure, a table of the paper's findings against what the
 simulation found, and the verdicts computed by the stated rules (experiments.py, verdicts.py).
 
 First the standard walk (naowalk walk's defaults, seed 1) runs; its NAOWALK_PARAMS give the base
 parameters every other run changes. Runs with the same parameters are run once. Runs that
-measure controller time (Figures 20-21) run one at a time after the others."""
+measure controller time (Figures 20-21) run one at a time after the others. Other arguments are
+walk flags for every walk (e.g. --solver bullet --friction 0.5): the paper's experiments on another
+standard walk."""
 import argparse
 import math
 import os
@@ -25,7 +27,8 @@ FLAG_FIELDS = [
     ("steps", "steps"), ("ik", "ik_method"), ("speed-fraction", "speed_fraction"), ("measure", "measure"),
     ("z-eps", "z_eps"), ("angles", "angles_source"), ("fsr-filter", "fsr_filter"), ("fsr-noise", "fsr_noise"),
     ("fsr-range", "fsr_range"),
-    ("dt", "dt"), ("seed", "seed"),
+    ("dt", "dt"), ("solver", "solver"), ("solver-iterations", "solver_iterations"), ("friction", "friction"),
+    ("seed", "seed"),
 ]
 
 
@@ -100,15 +103,18 @@ class Plan:
     def _key(timing, settings):
         return (timing, tuple(sorted(settings.items())))
 
-    def specs(self, timing):
-        """RunSpecs of the runs other than the baseline, with (timing) or without controller timing."""
-        return [runner.RunSpec(name, settings_flags(self.settings[name]))
+    def specs(self, timing, walk_flags=()):
+        """RunSpecs of the runs other than the baseline, with (timing) or without controller timing;
+        walk_flags come first, so a run's own settings win over them."""
+        return [runner.RunSpec(name, list(walk_flags) + settings_flags(self.settings[name]))
                 for key, name in self.names.items() if key[0] == timing and name != "baseline"]
 
 
 def parse_args(argv):
     parser = argparse.ArgumentParser(prog=PROGRAM, allow_abbrev=False,
-                                     description="Runs the paper's §4.3-4.5 experiments and writes REPORT.md.")
+                                     description="Runs the paper's §4.3-4.5 experiments and writes REPORT.md.",
+                                     epilog="Other arguments are walk flags for every walk, e.g. --solver bullet "
+                                            "--friction 0.5: they change the standard walk the experiments vary.")
     parser.add_argument("--out", default=os.path.join("out", "reproduce"), help="output folder (default %(default)s)")
     parser.add_argument("--quick", action="store_true",
                         help="a smoke run: %d steps per walk instead of the default walk's" % QUICK_STEPS)
@@ -118,12 +124,13 @@ def parse_args(argv):
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="walks run at the same time (default %(default)s); timing runs go one at a time")
     parser.add_argument("--naowalk", default=None, help="naowalk executable (default $NAOWALK_BIN, else build/naowalk)")
-    args = parser.parse_args(argv)
+    args, walk_flags = parser.parse_known_args(argv)
     if args.jobs < 1:
         raise ToolError("--jobs must be >= 1, got %d" % args.jobs)
     if args.steps is not None and args.steps < 1:
         raise ToolError("--steps must be >= 1, got %d" % args.steps)
-    return args
+    runner.check_walk_flags(walk_flags)
+    return args, walk_flags
 
 
 def select_figures(all_figures, text):
@@ -198,8 +205,9 @@ def _tracking_line(run):
         "%s %.2f deg" % (joint, math.degrees(value)) for joint, value in run.tracking.items()) + "."
 
 
-def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, base_log):
+def write_report(path, args, walk_flags, plan, figures, runs_by_figure, plotted, all_runs, base_log):
     params = base_log.params
+    walk_flags_text = ", then `%s`" % " ".join(shlex.quote(f) for f in walk_flags) if walk_flags else ""
     lines = ["# naowalk: the paper's §4.3-4.5 in simulation", "",
              "Written by `%s` (%s). naowalk version `%s`, robot model `%s`."
              % (" ".join([PROGRAM] + [shlex.quote(a) for a in sys.argv[1:]]),
@@ -209,7 +217,7 @@ def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, b
                 "(and a few normal ones at most); the verdicts show that the pipeline works, not what the full "
                 "experiments find. Run `tools/reproduce` without `--quick` for those." % plan.base["steps"], ""]
                if _is_quick(args) else []),
-             "Standard walk (naowalk walk's defaults, seed %d): %s." % (SEED, ", ".join(
+             "Standard walk (naowalk walk's defaults, seed %d%s): %s." % (SEED, walk_flags_text, ", ".join(
                  "%s %s" % (flag, format_value(plan.base[flag])) for flag, _ in FLAG_FIELDS)), "",
              "## How the verdicts are computed", "",
              "Every finding below is checked by the rule in its row, evaluated by the program on the logs and "
@@ -275,14 +283,15 @@ def write_report(path, args, plan, figures, runs_by_figure, plotted, all_runs, b
 
 
 def main(argv):
-    args = parse_args(argv)
+    args, walk_flags = parse_args(argv)
     naowalk = args.naowalk or runner.default_naowalk()
     selected_numbers = [figure.number for figure in select_figures(experiments.figures({"ts": 1.0, "td": 1.0}),
                                                                    args.figures)]
     runner.require_walk(naowalk)
     steps = args.steps or (QUICK_STEPS if args.quick else None)
     runs_dir = os.path.join(args.out, "runs")
-    base_flags = ["--seed", str(SEED)] + (["--steps", str(steps)] if steps else [])
+    # The walk flags come last: they win over the tool's seed and steps for the standard walk.
+    base_flags = ["--seed", str(SEED)] + (["--steps", str(steps)] if steps else []) + walk_flags
     baseline = runner.run_walks(naowalk, [runner.RunSpec("baseline", base_flags)], runs_dir, 1, PROGRAM)[0]
     if not baseline.has_log:
         raise ToolError("the standard walk did not run (%s): %s" % (baseline.outcome, baseline.error))
@@ -294,9 +303,9 @@ def main(argv):
     plan = Plan(base, figures)
 
     results = {"baseline": baseline}
-    for result in runner.run_walks(naowalk, plan.specs(False), runs_dir, args.jobs, PROGRAM):
+    for result in runner.run_walks(naowalk, plan.specs(False, walk_flags), runs_dir, args.jobs, PROGRAM):
         results[result.spec.name] = result
-    timing_specs = plan.specs(True)
+    timing_specs = plan.specs(True, walk_flags)
     if timing_specs:
         for result in runner.run_walks(naowalk, timing_specs, runs_dir, 1, PROGRAM + " (timing, one at a time)"):
             results[result.spec.name] = result
@@ -315,7 +324,7 @@ def main(argv):
     summaries.write_results_csv(os.path.join(args.out, "runs.csv"), ("run",),
                                 [((name,), all_runs[name].result, all_runs[name].log) for name in all_runs])
     report = os.path.join(args.out, "REPORT.md")
-    write_report(report, args, plan, figures, runs_by_figure, plotted, all_runs, base_log)
+    write_report(report, args, walk_flags, plan, figures, runs_by_figure, plotted, all_runs, base_log)
     print("%s: %d walks, wrote %s" % (PROGRAM, len(results), report))
     return 0
 

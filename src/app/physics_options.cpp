@@ -1,0 +1,45 @@
+#include "physics_options.hpp"
+
+#include "naowalk/common/error.hpp"
+
+namespace naowalk::app {
+
+void AddPhysicsOptions(CLI::App& cmd, sim::SimOptions& options, PhysicsFlags& flags) {
+  cmd.add_option("--dt", options.dt, "Physics time step [s]")->capture_default_str();
+  cmd.add_option("--solver", flags.solver,
+                 "Contact solver: naowalk (fast, mimic and limit rows after the contacts) or "
+                 "bullet (Bullet's btMultiBodyConstraintSolver)")
+      ->capture_default_str();
+  cmd.add_option("--solver-iterations", options.solver_iterations,
+                 "Constraint solver iterations per physics step")
+      ->capture_default_str();
+  cmd.add_option("--friction", options.friction, "Coulomb friction between the feet and the ground")
+      ->capture_default_str();
+}
+
+void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) {
+  RequireFinite("--dt", options.dt);
+  RequireInput(options.dt >= 1e-4 && options.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s", options.dt);
+  RequireInput(options.solver_iterations >= 1 && options.solver_iterations <= 1000,
+               "--solver-iterations", "in [1, 1000]", options.solver_iterations);
+  RequireFinite("--friction", options.friction);
+  RequireInput(options.friction >= 0.0 && options.friction <= 5.0, "--friction", "in [0, 5]",
+               options.friction);
+  if (flags.solver == "naowalk") {
+    options.reference_solver = false;
+    options.hard_joint_rows_last = true;
+    options.joint_row_passes = 1;
+  } else if (flags.solver == "bullet") {
+    options.reference_solver = true;
+    options.hard_joint_rows_last = false;
+    options.joint_row_passes = 2;
+  } else {
+    throw InputError("--solver must be naowalk or bullet, got '" + flags.solver + "'");
+  }
+}
+
+std::string SolverName(const sim::SimOptions& options) {
+  return options.reference_solver ? "bullet" : "naowalk";
+}
+
+}  // namespace naowalk::app
