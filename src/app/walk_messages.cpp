@@ -29,6 +29,11 @@ void CopyPose(const Iso3& X, double (&p)[3], double (&q)[4]) {
   CopyQuaternion(X.linear(), q);
 }
 
+// A point that exists only with contact force: zero without it.
+void CopyForcedPoint(bool has_force, const Vec3& p, double (&out)[3]) {
+  Copy(has_force ? p : Vec3::Zero(), out);
+}
+
 std::int8_t StepKind(int step, int steps) {
   if (step <= 0) return naowalk::walk_state_t::STEP_INITIAL;
   if (step >= steps - 1) return naowalk::walk_state_t::STEP_FINAL;
@@ -154,6 +159,28 @@ void FillTiming(const control::CycleRecord& record, ik::IkMethod method, std::in
   msg.ik_status = ik::ToString(record.ik.status);
   msg.ik_iterations = record.ik.iterations;
   msg.ik_residual = record.ik.residual;
+}
+
+void FillTruth(const sim::GroundTruth& truth, std::int64_t utime, naowalk::sim_truth_t& msg) {
+  msg.utime = utime;
+  CopyPose(truth.X_W_torso, msg.p_W_torso, msg.q_W_torso);
+  for (std::size_t foot = 0; foot < 2; ++foot) {
+    const sim::FootContact& contact = truth.feet[foot];
+    CopyPose(truth.X_W_sole[foot], msg.p_W_sole[foot], msg.q_W_sole[foot]);
+    msg.foot_force[foot] = contact.normal_force;
+    msg.foot_points[foot] = contact.points;
+    CopyForcedPoint(contact.normal_force > 0.0, contact.p_W_cop, msg.cop_W_foot[foot]);
+  }
+  CopyForcedPoint(truth.total_normal_force > 0.0, truth.p_W_cop, msg.cop_W);
+  msg.total_force = truth.total_normal_force;
+  msg.other_contact_force = truth.other_contact_force;
+  msg.zmp_valid = truth.zmp_valid;
+  Copy(truth.zmp_valid ? truth.p_W_zmp : Vec3::Zero(), msg.zmp_W);
+  Copy(truth.p_W_com, msg.com_W);
+  Copy(truth.v_W_com, msg.v_com_W);
+  CopyQuaternion(truth.imu.q_W_imu.toRotationMatrix(), msg.q_W_imu);
+  Copy(truth.imu.omega_imu, msg.omega_imu);
+  Copy(truth.imu.specific_force_imu, msg.specific_force_imu);
 }
 
 }  // namespace naowalk::app

@@ -9,6 +9,7 @@
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/controller_timing_t.hpp"
+#include "naowalk/sim_truth_t.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
@@ -43,5 +44,6 @@ void FillStability(const control::CycleRecord& record, const CycleTruth& truth,
                    std::int64_t utime, naowalk::stability_t& msg);
 void FillTiming(const control::CycleRecord& record, ik::IkMethod method, std::int64_t utime,
                 naowalk::controller_timing_t& msg);
+void FillTruth(const sim::GroundTruth& truth, std::int64_t utime, naowalk::sim_truth_t& msg);
 
 }  // namespace naowalk::app

@@ -137,6 +137,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   naowalk::walk_state_t state_msg;
   naowalk::stability_t stability_msg;
   naowalk::controller_timing_t timing_msg;
+  naowalk::sim_truth_t truth_msg;
   double cop_error_sum = 0.0, cop_error_ds_sum = 0.0;
   int cop_error_count = 0, cop_error_ds_count = 0;
 
@@ -147,14 +148,17 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   for (int k = 0; k < cycles; ++k) {
     const double t = k * cycle;
     const control::CycleRecord& record = controller.Cycle(robot, t);
-    const CycleTruth truth = TruthInSupportFrame(robot.Truth(), record.sample.support);
+    const sim::GroundTruth now = robot.Truth();
+    const CycleTruth truth = TruthInSupportFrame(now, record.sample.support);
     const std::int64_t utime = ToUtime(robot.TimeS());
     FillState(record, plan, truth, utime, state_msg);
     FillStability(record, truth, utime, stability_msg);
     FillTiming(record, run.controller.ik_method, utime, timing_msg);
+    FillTruth(now, utime, truth_msg);
     lcm_io::Publish(*publisher, lcm_io::kStateChannel, state_msg);
     lcm_io::Publish(*publisher, lcm_io::kStabilityChannel, stability_msg);
     lcm_io::Publish(*publisher, lcm_io::kTimingChannel, timing_msg);
+    lcm_io::Publish(*publisher, lcm_io::kTruthChannel, truth_msg);
     video.Offer(robot, record, truth, plan);
 
     const bool margin_valid = record.measured && record.stability.status == stability::MarginStatus::kOk;

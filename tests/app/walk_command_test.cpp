@@ -14,9 +14,11 @@
 #include <string>
 #include <thread>
 
+#include "naowalk/common/types.hpp"
 #include "naowalk/controller_timing_t.hpp"
 #include "naowalk/lcm_io/channels.hpp"
 #include "naowalk/lcm_io/log_reader.hpp"
+#include "naowalk/sim_truth_t.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
@@ -64,6 +66,8 @@ std::string WalkArgs(const TempDir& dir, const std::string& extra) {
   return "walk --quiet --out '" + dir.path().string() + "' --log '" + dir.File("walk.lcmlog") +
          "' " + extra;
 }
+
+naowalk::Vec3 ToVec3(const double (&p)[3]) { return {p[0], p[1], p[2]}; }
 
 // The largest FSR reading of a walk's stability messages, N.
 double LargestFsrReading(const std::vector<naowalk::stability_t>& stability) {
@@ -127,6 +131,43 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   }
   REQUIRE(count > 100);
   CHECK(error_sum / count < 0.005);
+
+  // The ground truth next to the estimates: one sim_truth_t per cycle, agreeing with them.
+  const auto truth =
+      naowalk::lcm_io::DecodeChannel<naowalk::sim_truth_t>(log, naowalk::lcm_io::kTruthChannel);
+  REQUIRE(truth.size() == states.size());
+  double fk_error = 0.0, cop_frame_error = 0.0, force_sum = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const naowalk::sim_truth_t& t = truth[i];
+    REQUIRE(t.utime == states[i].utime);
+    const int support = stability[i].support_foot, swing = 1 - support;
+    const naowalk::Quat q_W_S(t.q_W_sole[support][0], t.q_W_sole[support][1],
+                              t.q_W_sole[support][2], t.q_W_sole[support][3]);
+    const naowalk::Vec3 p_W_S = ToVec3(t.p_W_sole[support]);
+    const auto in_support_frame = [&](const double (&p_W)[3]) {
+      return naowalk::Vec3(q_W_S.conjugate() * (ToVec3(p_W) - p_W_S));
+    };
+    // Forward kinematics of the measured angles (the DH model) against Bullet's link poses.
+    fk_error = std::max(fk_error,
+                        (in_support_frame(t.p_W_sole[swing]) - ToVec3(states[i].p_S_swing)).norm());
+    fk_error = std::max(fk_error,
+                        (in_support_frame(t.p_W_torso) - ToVec3(states[i].p_S_torso)).norm());
+    if (t.total_force > 0.5) {
+      const naowalk::Vec3 cop_S = in_support_frame(t.cop_W);
+      cop_frame_error = std::max(cop_frame_error, std::hypot(cop_S.x() - stability[i].cop_gt_S[0],
+                                                             cop_S.y() - stability[i].cop_gt_S[1]));
+    }
+    force_sum += t.total_force;
+  }
+  CHECK(fk_error < 1e-6);
+  CHECK(cop_frame_error < 1e-9);
+  // From rest to rest the ground carries the robot's weight on average (V5 mass, 5.30535 kg).
+  CHECK(force_sum / static_cast<double>(truth.size()) == Approx(5.30535 * 9.81).epsilon(0.02));
+  // The whole-body CoM travels with the torso.
+  const double com_dx = truth.back().com_W[0] - truth.front().com_W[0];
+  const double torso_dx = truth.back().p_W_torso[0] - truth.front().p_W_torso[0];
+  CHECK(com_dx > 0.4);
+  CHECK(std::abs(com_dx - torso_dx) < 0.01);
   // The summary on stdout is silenced by --quiet.
   CHECK(run.out.empty());
 }

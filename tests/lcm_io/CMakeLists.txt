@@ -41,9 +41,9 @@ set_tests_properties(test_lcm_io_java PROPERTIES
                      ENVIRONMENT CLASSPATH=${NAOWALK_LCMTYPES_JAR}
                      FIXTURES_REQUIRED lcm_io_sample_log LABELS lcm_io)
 
-# tools/spy on a virtual display, replaying the sample log (1 + 3 x cycles events over
+# tools/spy on a virtual display, replaying the sample log (1 + 4 x cycles events over
 # (cycles - 1) x 20 ms of simulated time).
-math(EXPR sample_events "1 + 3 * ${sample_cycles}")
+math(EXPR sample_events "1 + 4 * ${sample_cycles}")
 math(EXPR sample_span_ms "(${sample_cycles} - 1) * 20")
 add_test(NAME test_lcm_io_spy
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spy_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}

@@ -12,7 +12,8 @@ public class SpyTypesCheck {
       "NAOWALK_PARAMS", "naowalk.walk_params_t",
       "NAOWALK_STATE", "naowalk.walk_state_t",
       "NAOWALK_STABILITY", "naowalk.stability_t",
-      "NAOWALK_TIMING", "naowalk.controller_timing_t");
+      "NAOWALK_TIMING", "naowalk.controller_timing_t",
+      "NAOWALK_TRUTH", "naowalk.sim_truth_t");
 
   private static String discoveryLog = "";
 

@@ -10,6 +10,7 @@ CHANNEL_TYPES = {
     "NAOWALK_STATE": naowalk.walk_state_t,
     "NAOWALK_STABILITY": naowalk.stability_t,
     "NAOWALK_TIMING": naowalk.controller_timing_t,
+    "NAOWALK_TRUTH": naowalk.sim_truth_t,
 }
 JOINTS = [side + joint for side in "LR" for joint in
           ("HipYawPitch", "HipRoll", "HipPitch", "KneePitch", "AnklePitch", "AnkleRoll")]
@@ -38,7 +39,7 @@ def main(path, cycles):
     want["NAOWALK_PARAMS"] = 1
     if counts != want:
         fail("counts %s, expected %s" % (counts, want))
-    for channel in ("NAOWALK_STATE", "NAOWALK_STABILITY", "NAOWALK_TIMING"):
+    for channel in ("NAOWALK_STATE", "NAOWALK_STABILITY", "NAOWALK_TIMING", "NAOWALK_TRUTH"):
         utimes = [msg.utime for msg in decoded[channel]]
         if utimes != [k * CYCLE_US for k in range(cycles)]:
             fail("%s utimes are not 50 Hz from 0: %s" % (channel, utimes[:5]))

@@ -61,17 +61,21 @@ TEST_CASE("Every naowalk type survives a round trip through LCM memq://", "[lcm_
   std::vector<naowalk::walk_state_t> states;
   std::vector<naowalk::stability_t> stabilities;
   std::vector<naowalk::controller_timing_t> timings;
+  std::vector<naowalk::sim_truth_t> truths;
   for (std::int64_t k = 0; k < 3; ++k) {
     states.push_back(naowalk::testing::SampleState(rng, 20000 * k));
     stabilities.push_back(naowalk::testing::SampleStability(rng, 20000 * k));
     timings.push_back(naowalk::testing::SampleTiming(rng, 20000 * k));
+    truths.push_back(naowalk::testing::SampleTruth(rng, 20000 * k));
   }
   using naowalk::lcm_io::kParamsChannel, naowalk::lcm_io::kStateChannel,
-      naowalk::lcm_io::kStabilityChannel, naowalk::lcm_io::kTimingChannel;
+      naowalk::lcm_io::kStabilityChannel, naowalk::lcm_io::kTimingChannel,
+      naowalk::lcm_io::kTruthChannel;
   CheckSame(RoundTrip(publisher, kParamsChannel, params), kParamsChannel, params);
   CheckSame(RoundTrip(publisher, kStateChannel, states), kStateChannel, states);
   CheckSame(RoundTrip(publisher, kStabilityChannel, stabilities), kStabilityChannel, stabilities);
   CheckSame(RoundTrip(publisher, kTimingChannel, timings), kTimingChannel, timings);
+  CheckSame(RoundTrip(publisher, kTruthChannel, truths), kTruthChannel, truths);
 
   // Spot checks that the fields themselves (not only the bytes) came through.
   const auto state = RoundTrip(publisher, kStateChannel, states).messages.at(1);

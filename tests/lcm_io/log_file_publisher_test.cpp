@@ -48,7 +48,7 @@ TEST_CASE("A log decodes with the generated types; timestamps are the simulated 
   {
     LogFilePublisher log(dir.File("walk.lcmlog"));
     PublishSampleWalk(log, cycles);
-    CHECK(log.event_count() == 1 + 3 * cycles);
+    CHECK(log.event_count() == 1 + naowalk::testing::kSampleMessagesPerCycle * cycles);
   }
   const auto contents = ReadLog(dir.File("walk.lcmlog"));
   CheckSameEvents(contents.events, SampleEvents(cycles));
@@ -58,7 +58,9 @@ TEST_CASE("A log decodes with the generated types; timestamps are the simulated 
   const auto states = DecodeChannel<naowalk::walk_state_t>(contents, kStateChannel);
   const auto stabilities = DecodeChannel<naowalk::stability_t>(contents, kStabilityChannel);
   const auto timings = DecodeChannel<naowalk::controller_timing_t>(contents, kTimingChannel);
+  const auto truths = DecodeChannel<naowalk::sim_truth_t>(contents, kTruthChannel);
   REQUIRE(params.size() == 1);
+  REQUIRE(truths.size() == cycles);
   REQUIRE(states.size() == cycles);
   REQUIRE(stabilities.size() == cycles);
   REQUIRE(timings.size() == cycles);
@@ -68,6 +70,7 @@ TEST_CASE("A log decodes with the generated types; timestamps are the simulated 
     CHECK(state_events[k]->utime == states[k].utime);  // event timestamp == simulated time
     CHECK(stabilities[k].utime == states[k].utime);
     CHECK(timings[k].utime == states[k].utime);
+    CHECK(truths[k].utime == states[k].utime);
   }
   CHECK(states[3].joint_names.at(0) == "LHipYawPitch");
   CHECK(params[0].urdf == "urdf/nao.urdf");
@@ -106,7 +109,7 @@ TEST_CASE("Two identical runs write byte-identical logs", "[lcm_io]") {
     PublishSampleWalk(log, 40, /*seed=*/8);
   }
   const auto a = FileBytes(dir.File("a.lcmlog"));
-  CHECK(a.size() > 40 * 3 * 100);
+  CHECK(a.size() > 40 * naowalk::testing::kSampleMessagesPerCycle * 100);
   CHECK(a == FileBytes(dir.File("b.lcmlog")));
   CHECK(a != FileBytes(dir.File("other_seed.lcmlog")));  // the comparison can fail
 }

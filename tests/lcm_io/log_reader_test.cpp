@@ -46,10 +46,11 @@ TEST_CASE("ReadLog lists the events per channel", "[lcm_io]") {
   WriteSampleLog(path);
   const auto log = ReadLog(path);
   CHECK(log.path == path);
-  CHECK(log.events.size() == 1 + 3 * kCycles);
+  CHECK(log.events.size() == 1 + naowalk::testing::kSampleMessagesPerCycle * kCycles);
   CHECK(log.truncated_bytes == 0);
   CHECK(log.Channels() == std::vector<std::string>{"NAOWALK_PARAMS", "NAOWALK_STABILITY",
-                                                   "NAOWALK_STATE", "NAOWALK_TIMING"});
+                                                   "NAOWALK_STATE", "NAOWALK_TIMING",
+                                                   "NAOWALK_TRUTH"});
   CHECK(log.OnChannel("NAOWALK_PARAMS").size() == 1);
   CHECK(log.OnChannel("NAOWALK_TIMING").size() == kCycles);
   CHECK(log.OnChannel("NO_SUCH_CHANNEL").empty());
@@ -74,7 +75,7 @@ TEST_CASE("A truncated log is an error naming the file, or its complete events o
   const auto log = ReadLog(path, TruncatedTail::kIgnore);
   CHECK(log.events.size() == ends.size() - 1);
   CHECK(log.truncated_bytes == static_cast<std::int64_t>(cut_at - last_start));
-  CHECK(log.events.back().channel == "NAOWALK_STABILITY");
+  CHECK(log.events.back().channel == "NAOWALK_TIMING");  // the cut event is NAOWALK_TRUTH
 }
 
 TEST_CASE("A file that is not an LCM log is a clear error", "[lcm_io]") {

@@ -9,6 +9,7 @@
 
 #include "naowalk/common/nao_layout.hpp"
 #include "naowalk/controller_timing_t.hpp"
+#include "naowalk/sim_truth_t.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
@@ -122,6 +123,31 @@ inline controller_timing_t SampleTiming(std::mt19937_64& rng, std::int64_t utime
   msg.ik_status = "converged";
   msg.ik_iterations = static_cast<std::int32_t>(rng() % 20) + 1;
   msg.ik_residual = Uniform(rng, 0.0, 1e-6);
+  return msg;
+}
+
+inline sim_truth_t SampleTruth(std::mt19937_64& rng, std::int64_t utime) {
+  sim_truth_t msg;
+  msg.utime = utime;
+  FillUniform(rng, msg.p_W_torso, -0.5, 0.5);
+  FillUniform(rng, msg.q_W_torso, -1.0, 1.0);
+  for (int foot = 0; foot < 2; ++foot) {
+    FillUniform(rng, msg.p_W_sole[foot], -0.5, 0.5);
+    FillUniform(rng, msg.q_W_sole[foot], -1.0, 1.0);
+    FillUniform(rng, msg.cop_W_foot[foot], -0.5, 0.5);
+    msg.foot_force[foot] = Uniform(rng, 0.0, 60.0);
+    msg.foot_points[foot] = static_cast<std::int32_t>(rng() % 9);
+  }
+  FillUniform(rng, msg.cop_W, -0.5, 0.5);
+  msg.total_force = msg.foot_force[0] + msg.foot_force[1];
+  msg.other_contact_force = Uniform(rng, 0.0, 5.0);
+  msg.zmp_valid = rng() % 2;
+  FillUniform(rng, msg.zmp_W, -0.5, 0.5);
+  FillUniform(rng, msg.com_W, -0.5, 0.5);
+  FillUniform(rng, msg.v_com_W, -1.0, 1.0);
+  FillUniform(rng, msg.q_W_imu, -1.0, 1.0);
+  FillUniform(rng, msg.omega_imu, -5.0, 5.0);
+  FillUniform(rng, msg.specific_force_imu, -20.0, 20.0);
   return msg;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // A small walk-shaped log: one walk_params_t, then `cycles` controller cycles at 50 Hz, each
-// publishing walk_state_t, stability_t and controller_timing_t. Seeded: always the same bytes.
+// publishing walk_state_t, stability_t, controller_timing_t and sim_truth_t. Seeded: always the
+// same bytes.
 
 #include <cstdint>
 
@@ -11,6 +12,7 @@
 namespace naowalk::testing {
 
 inline constexpr std::int64_t kSampleCycleUs = 20000;  // 50 Hz
+inline constexpr int kSampleMessagesPerCycle = 4;
 
 // Publishes the sample walk into `out`; cycle k has utime k * kSampleCycleUs.
 inline void PublishSampleWalk(lcm_io::Publisher& out, int cycles, std::uint64_t seed = 7) {
@@ -21,6 +23,7 @@ inline void PublishSampleWalk(lcm_io::Publisher& out, int cycles, std::uint64_t 
     lcm_io::Publish(out, lcm_io::kStateChannel, SampleState(rng, utime));
     lcm_io::Publish(out, lcm_io::kStabilityChannel, SampleStability(rng, utime));
     lcm_io::Publish(out, lcm_io::kTimingChannel, SampleTiming(rng, utime));
+    lcm_io::Publish(out, lcm_io::kTruthChannel, SampleTruth(rng, utime));
   }
 }
 

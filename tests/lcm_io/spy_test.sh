@@ -35,7 +35,7 @@ for _ in $(seq 200); do
   kill -0 "$spy_pid" 2>/dev/null || fail "tools/spy exited early"
   sleep 0.1
 done
-grep -q "Found 4 LCM types" "$work/spy.out" || fail "lcm-spy did not find the 4 naowalk types"
+grep -q "Found 5 LCM types" "$work/spy.out" || fail "lcm-spy did not find the 5 naowalk types"
 sleep "$(( span_ms / 1000 + 2 ))"  # the replay, plus a margin
 kill -0 "$spy_pid" 2>/dev/null || fail "tools/spy died during the replay"
 kill "$spy_pid"

@@ -12,7 +12,8 @@ from naowalk_tools import logreader
 from png_check import assert_plot_png
 
 CHANNEL_TYPES = {"NAOWALK_PARAMS": "walk_params_t", "NAOWALK_STATE": "walk_state_t",
-                 "NAOWALK_STABILITY": "stability_t", "NAOWALK_TIMING": "controller_timing_t"}
+                 "NAOWALK_STABILITY": "stability_t", "NAOWALK_TIMING": "controller_timing_t",
+                 "NAOWALK_TRUTH": "sim_truth_t"}
 
 
 def test_reader_finds_every_channel_of_a_short_walk(short_walk):
@@ -22,7 +23,7 @@ def test_reader_finds_every_channel_of_a_short_walk(short_walk):
     assert counts["NAOWALK_PARAMS"] == 1 and log.params.steps == 2 == summary["steps_planned"]
     utime = log.state.utime
     duration_s = (utime[-1] - utime[0]) / 1e6
-    for name in ("NAOWALK_STATE", "NAOWALK_STABILITY", "NAOWALK_TIMING"):
+    for name in ("NAOWALK_STATE", "NAOWALK_STABILITY", "NAOWALK_TIMING", "NAOWALK_TRUTH"):
         assert np.array_equal(log.channels[name].utime, utime), name
         assert abs(counts[name] - duration_s * 50) <= 1, (name, counts[name], duration_s)
     assert np.all(np.diff(utime) == 20000)

@@ -19,6 +19,7 @@ CHANNEL_TYPES = {
     "NAOWALK_STATE": naowalk.walk_state_t,
     "NAOWALK_STABILITY": naowalk.stability_t,
     "NAOWALK_TIMING": naowalk.controller_timing_t,
+    "NAOWALK_TRUTH": naowalk.sim_truth_t,
 }
 
 # LCM log event: sync word, event number (int64), timestamp (int64), channel length (int32),
@@ -101,6 +102,11 @@ class WalkLog:
     @property
     def timing(self):
         return self.channels["NAOWALK_TIMING"]
+
+    @property
+    def truth(self):
+        """The simulation's ground truth per cycle (empty in logs written before it existed)."""
+        return self.channels["NAOWALK_TRUTH"]
 
     def counts(self):
         """Channel name -> number of messages (naowalk channels only)."""

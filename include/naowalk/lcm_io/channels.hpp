@@ -13,5 +13,7 @@ inline constexpr std::string_view kStateChannel = "NAOWALK_STATE";
 inline constexpr std::string_view kStabilityChannel = "NAOWALK_STABILITY";
 // naowalk::controller_timing_t, every controller cycle (50 Hz).
 inline constexpr std::string_view kTimingChannel = "NAOWALK_TIMING";
+// naowalk::sim_truth_t, every controller cycle (50 Hz): the simulation's ground truth.
+inline constexpr std::string_view kTruthChannel = "NAOWALK_TRUTH";
 
 }  // namespace naowalk::lcm_io
