@@ -42,6 +42,7 @@ struct WalkFlags {
   std::string angles = "reference";
   std::string fsr_filter = "on";
   std::string timing = "wall";
+  std::string encoders = "exact";
   bool quiet = false;
   VideoFlags video;
 };
@@ -63,6 +64,10 @@ void Resolve(WalkFlags& f) {
     throw InputError("--timing must be wall or off, got '" + f.timing + "'");
   }
   c.time_cycles = f.timing == "wall";
+  if (f.encoders != "exact" && f.encoders != "quantised") {
+    throw InputError("--encoders must be exact or quantised, got '" + f.encoders + "'");
+  }
+  f.sim.quantise_encoders = f.encoders == "quantised";
   RequireFinite("--fsr-noise", f.fsr_noise_N);
   RequireInput(f.fsr_noise_N >= 0.0 && f.fsr_noise_N <= 5.0, "--fsr-noise", "in [0, 5] N",
                f.fsr_noise_N);
@@ -132,6 +137,9 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--fsr-filter", f->fsr_filter,
                   "on: sensors not on the ground get zero weight in the CoP (paper Fig. 10)")
+      ->capture_default_str();
+  cmd->add_option("--encoders", f->encoders,
+                  "Measured joint angles: exact, or quantised to the NAO's 0.1 degree encoder steps")
       ->capture_default_str();
   cmd->add_option("--fsr-noise", f->fsr_noise_N,
                   "FSR noise: standard deviation and largest bias per sensor [N]")

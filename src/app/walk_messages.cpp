@@ -74,6 +74,7 @@ void FillParams(const RunSettings& run, const sim::SimOptions& sim, std::int64_t
   msg.fsr_filter = run.controller.stability.filter_off_ground;
   msg.fsr_noise = sim.fsr_noise.sigma;
   msg.fsr_range = sim.fsr_range_max;
+  msg.encoders = sim.quantise_encoders ? "quantised" : "exact";
   msg.seed = static_cast<std::int64_t>(sim.seed);
   msg.solver = SolverName(sim);
   msg.solver_iterations = sim.solver_iterations;

@@ -69,6 +69,30 @@ std::string WalkArgs(const TempDir& dir, const std::string& extra) {
 
 naowalk::Vec3 ToVec3(const double (&p)[3]) { return {p[0], p[1], p[2]}; }
 
+// A world point of a truth message in its cycle's support-sole frame (the truth's sole pose).
+naowalk::Vec3 InSupportFrame(const naowalk::sim_truth_t& t, int support, const double (&p_W)[3]) {
+  const naowalk::Quat q_W_S(t.q_W_sole[support][0], t.q_W_sole[support][1], t.q_W_sole[support][2],
+                            t.q_W_sole[support][3]);
+  return q_W_S.conjugate() * (ToVec3(p_W) - ToVec3(t.p_W_sole[support]));
+}
+
+// The largest distance, over a walk, between the torso and swing sole placed by forward
+// kinematics of the measured angles (walk_state_t) and where the simulation has them, m.
+double FkDistanceFromTruth(const std::vector<naowalk::walk_state_t>& states,
+                           const std::vector<naowalk::stability_t>& stability,
+                           const std::vector<naowalk::sim_truth_t>& truth) {
+  REQUIRE(truth.size() == states.size());
+  double largest = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const int support = stability[i].support_foot;
+    const naowalk::Vec3 swing = InSupportFrame(truth[i], support, truth[i].p_W_sole[1 - support]);
+    const naowalk::Vec3 torso = InSupportFrame(truth[i], support, truth[i].p_W_torso);
+    largest = std::max({largest, (swing - ToVec3(states[i].p_S_swing)).norm(),
+                        (torso - ToVec3(states[i].p_S_torso)).norm()});
+  }
+  return largest;
+}
+
 // The largest FSR reading of a walk's stability messages, N.
 double LargestFsrReading(const std::vector<naowalk::stability_t>& stability) {
   double largest = 0.0;
@@ -136,31 +160,26 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   const auto truth =
       naowalk::lcm_io::DecodeChannel<naowalk::sim_truth_t>(log, naowalk::lcm_io::kTruthChannel);
   REQUIRE(truth.size() == states.size());
-  double fk_error = 0.0, cop_frame_error = 0.0, force_sum = 0.0;
+  double cop_frame_error = 0.0, zmp_cop_distance = 0.0, force_sum = 0.0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const naowalk::sim_truth_t& t = truth[i];
     REQUIRE(t.utime == states[i].utime);
-    const int support = stability[i].support_foot, swing = 1 - support;
-    const naowalk::Quat q_W_S(t.q_W_sole[support][0], t.q_W_sole[support][1],
-                              t.q_W_sole[support][2], t.q_W_sole[support][3]);
-    const naowalk::Vec3 p_W_S = ToVec3(t.p_W_sole[support]);
-    const auto in_support_frame = [&](const double (&p_W)[3]) {
-      return naowalk::Vec3(q_W_S.conjugate() * (ToVec3(p_W) - p_W_S));
-    };
-    // Forward kinematics of the measured angles (the DH model) against Bullet's link poses.
-    fk_error = std::max(fk_error,
-                        (in_support_frame(t.p_W_sole[swing]) - ToVec3(states[i].p_S_swing)).norm());
-    fk_error = std::max(fk_error,
-                        (in_support_frame(t.p_W_torso) - ToVec3(states[i].p_S_torso)).norm());
     if (t.total_force > 0.5) {
-      const naowalk::Vec3 cop_S = in_support_frame(t.cop_W);
+      const naowalk::Vec3 cop_S = InSupportFrame(t, stability[i].support_foot, t.cop_W);
       cop_frame_error = std::max(cop_frame_error, std::hypot(cop_S.x() - stability[i].cop_gt_S[0],
                                                              cop_S.y() - stability[i].cop_gt_S[1]));
+      // On flat ground the ZMP from the momentum rate is the contact CoP: two computations.
+      REQUIRE(t.zmp_valid);
+      zmp_cop_distance = std::max(zmp_cop_distance,
+                                  std::hypot(t.zmp_W[0] - t.cop_W[0], t.zmp_W[1] - t.cop_W[1]));
     }
     force_sum += t.total_force;
   }
-  CHECK(fk_error < 1e-6);
   CHECK(cop_frame_error < 1e-9);
+  CHECK(zmp_cop_distance < 0.002);
+  // Exact encoders: forward kinematics of the measured angles (the DH model) puts the torso and
+  // the swing sole where Bullet has them.
+  CHECK(FkDistanceFromTruth(states, stability, truth) < 1e-6);
   // From rest to rest the ground carries the robot's weight on average (V5 mass, 5.30535 kg).
   CHECK(force_sum / static_cast<double>(truth.size()) == Approx(5.30535 * 9.81).epsilon(0.02));
   // The whole-body CoM travels with the torso.
@@ -231,6 +250,44 @@ TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-it
   const Walk frictionless = walk("frictionless", "--friction 0");
   CHECK(frictionless.params.friction == 0.0);
   CHECK(std::abs(frictionless.distance_m) < 0.005);
+}
+
+TEST_CASE("--encoders quantised: measured angles on the 0.1 degree grid, FK off the truth by less "
+          "than a millimetre", "[walk]") {
+  constexpr double kStep = 0.1 * M_PI / 180.0;
+  struct Walk {
+    std::string encoders;
+    int off_grid = 0;  // measured angles not on the encoder grid
+    double fk_distance_m = 0.0;
+  };
+  const auto walk = [&](const std::string& flag) {
+    TempDir dir("walk-encoders-" + flag);
+    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off --encoders " + flag));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
+    using namespace naowalk::lcm_io;
+    const auto params = DecodeChannel<naowalk::walk_params_t>(log, kParamsChannel);
+    const auto states = DecodeChannel<naowalk::walk_state_t>(log, kStateChannel);
+    const auto stability = DecodeChannel<naowalk::stability_t>(log, kStabilityChannel);
+    const auto truth = DecodeChannel<naowalk::sim_truth_t>(log, kTruthChannel);
+    REQUIRE(params.size() == 1);
+    Walk w{params[0].encoders, 0, FkDistanceFromTruth(states, stability, truth)};
+    for (const auto& state : states) {
+      for (const double q : state.q_measured) {
+        w.off_grid += std::abs(q / kStep - std::round(q / kStep)) > 1e-6 ? 1 : 0;
+      }
+    }
+    return w;
+  };
+  const Walk exact = walk("exact"), quantised = walk("quantised");
+  CHECK(exact.encoders == "exact");
+  CHECK(exact.off_grid > 1000);
+  CHECK(quantised.encoders == "quantised");
+  CHECK(quantised.off_grid == 0);
+  // Half a step at each of six joints moves a sole by well under a millimetre.
+  CHECK(quantised.fk_distance_m > 1e-5);
+  CHECK(quantised.fk_distance_m < 0.001);
 }
 
 TEST_CASE("A walk too fast for the robot falls: exit 1, the summary says when, the log reads",
@@ -315,6 +372,7 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--friction 6", "--friction must be in [0, 5]"},
       {"--dt 0.003", "--dt must be a divisor of the 0.02 s control period"},
       {"--seed -1", "--seed must be >= 0"},
+      {"--encoders coarse", "--encoders must be exact or quantised, got 'coarse'"},
   };
   for (const Case& c : cases) {
     const Run run = Naowalk(dir, WalkArgs(dir, c.args));

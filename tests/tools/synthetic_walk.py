@@ -76,6 +76,7 @@ def write(path, seed=3):
     params.ik_joint_limits, params.speed_fraction, params.measure = True, 0.5, True
     params.z_eps, params.angles_source, params.fsr_filter = Z_EPS, "reference", True
     params.fsr_noise, params.fsr_range, params.seed = 0.0, 0.0, seed
+    params.encoders = "exact"
     params.solver, params.solver_iterations, params.friction = "naowalk", 20, 0.9
     params.urdf, params.version = "urdf/nao.urdf", "synthetic"
     log.write_event(0, "NAOWALK_PARAMS", params.encode())

@@ -26,7 +26,7 @@ FLAG_FIELDS = [
     ("sx", "sx"), ("sy", "sy"), ("ts", "ts"), ("td", "td"), ("zc", "zc"), ("zm", "zm"), ("y-off", "y_off"),
     ("steps", "steps"), ("ik", "ik_method"), ("speed-fraction", "speed_fraction"), ("measure", "measure"),
     ("z-eps", "z_eps"), ("angles", "angles_source"), ("fsr-filter", "fsr_filter"), ("fsr-noise", "fsr_noise"),
-    ("fsr-range", "fsr_range"),
+    ("fsr-range", "fsr_range"), ("encoders", "encoders"),
     ("dt", "dt"), ("solver", "solver"), ("solver-iterations", "solver_iterations"), ("friction", "friction"),
     ("seed", "seed"),
 ]
