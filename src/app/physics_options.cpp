@@ -15,6 +15,9 @@ void AddPhysicsOptions(CLI::App& cmd, sim::SimOptions& options, PhysicsFlags& fl
       ->capture_default_str();
   cmd.add_option("--friction", options.friction, "Coulomb friction between the feet and the ground")
       ->capture_default_str();
+  cmd.add_option("--self-collision", flags.self_collision,
+                 "on: one leg collides with the other; off: they pass through each other")
+      ->capture_default_str();
 }
 
 void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) {
@@ -25,6 +28,10 @@ void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) 
   RequireFinite("--friction", options.friction);
   RequireInput(options.friction >= 0.0 && options.friction <= 5.0, "--friction", "in [0, 5]",
                options.friction);
+  if (flags.self_collision != "on" && flags.self_collision != "off") {
+    throw InputError("--self-collision must be on or off, got '" + flags.self_collision + "'");
+  }
+  options.self_collision = flags.self_collision == "on";
   if (flags.solver == "naowalk") {
     options.reference_solver = false;
     options.hard_joint_rows_last = true;

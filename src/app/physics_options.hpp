@@ -12,9 +12,10 @@ namespace naowalk::app {
 // The flags' values that are not SimOptions fields as they stand.
 struct PhysicsFlags {
   std::string solver = "naowalk";
+  std::string self_collision = "on";
 };
 
-// Adds --dt --solver --solver-iterations --friction, bound to options and flags (defaults shown).
+// Adds --dt --solver --solver-iterations --friction --self-collision, bound to options and flags (defaults shown).
 void AddPhysicsOptions(CLI::App& command, sim::SimOptions& options, PhysicsFlags& flags);
 
 // Checks the values (InputError naming the flag and its range) and applies the solver choice:

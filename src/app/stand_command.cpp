@@ -88,6 +88,7 @@ void WriteJson(const std::string& path, const StandSummary& s, const sim::SimOpt
       << "  \"solver\": \"" << SolverName(o) << "\",\n"
       << "  \"solver_iterations\": " << o.solver_iterations << ",\n"
       << "  \"friction\": " << o.friction << ",\n"
+      << "  \"self_collision\": " << (o.self_collision ? "true" : "false") << ",\n"
       << "  \"torso_height_m\": " << kStandingHeight << ",\n"
       << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n"
       << "  \"torso_drift_m\": " << s.torso_drift_m << ",\n"

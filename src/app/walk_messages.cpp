@@ -79,6 +79,7 @@ void FillParams(const RunSettings& run, const sim::SimOptions& sim, std::int64_t
   msg.solver = SolverName(sim);
   msg.solver_iterations = sim.solver_iterations;
   msg.friction = sim.friction;
+  msg.self_collision = sim.self_collision;
   msg.urdf = sim.urdf_path;
   msg.version = NAOWALK_VERSION;
 }
@@ -175,6 +176,7 @@ void FillTruth(const sim::GroundTruth& truth, std::int64_t utime, naowalk::sim_t
   CopyForcedPoint(truth.total_normal_force > 0.0, truth.p_W_cop, msg.cop_W);
   msg.total_force = truth.total_normal_force;
   msg.other_contact_force = truth.other_contact_force;
+  msg.self_contact_force = truth.self_contact_force;
   msg.zmp_valid = truth.zmp_valid;
   Copy(truth.zmp_valid ? truth.p_W_zmp : Vec3::Zero(), msg.zmp_W);
   Copy(truth.p_W_com, msg.com_W);

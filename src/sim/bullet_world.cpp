@@ -25,9 +25,12 @@ namespace {
 
 static_assert(sizeof(btScalar) == sizeof(double), "naowalk needs Bullet in double precision");
 
-// Collision groups: the robot collides with the ground only, never with itself.
+// Collision groups: the ground, the robot, then one bit per self-colliding limb. The robot's
+// links collide with the ground only; a limb's with the ground and the other limbs.
 constexpr int kGroundGroup = 1;
 constexpr int kRobotGroup = 2;
+constexpr int kFirstLimbBit = 2;
+constexpr int kLastLimbBit = 30;
 // Half size of the ground box (its top face is z = 0), m.
 constexpr double kGroundHalfSize = 50.0;
 constexpr double kGroundHalfThickness = 0.5;
@@ -73,6 +76,7 @@ struct BulletWorld::Impl {
   std::vector<ServoMotorConstraint*> motors;   // per joint, null when it has none
   std::vector<Iso3> X_W_B;                     // body poses, updated after every step
   std::vector<ContactPoint> contacts;
+  double self_contact_force = 0.0;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   std::vector<btVector3> scratch_omega;
@@ -90,6 +94,7 @@ struct BulletWorld::Impl {
   static int BulletIndex(int body_index) { return body_index - 1; }
 
   void GroupBodies();
+  std::vector<int> LimbGroups() const;
   btCollisionShape* MakeShape(const UrdfGeometry& geometry);
   void BuildMultiBody();
   void UpdateBodyPoses();
@@ -199,11 +204,14 @@ void BulletWorld::Impl::BuildMultiBody() {
   body->finalizeMultiDof();
   body->setLinearDamping(0.0);
   body->setAngularDamping(0.0);
-  body->setHasSelfCollision(false);
+  body->setHasSelfCollision(!options.self_collision_links.empty());
   body->setUseGyroTerm(true);
   world.addMultiBody(body.get(), kRobotGroup, kGroundGroup);
 
   // One compound collision shape per body.
+  const std::vector<int> group = LimbGroups();
+  int all_limbs = 0;
+  for (const int g : group) all_limbs |= g == kRobotGroup ? 0 : g;
   for (size_t bi = 0; bi < bodies.size(); ++bi) {
     std::unique_ptr<btCompoundShape> compound;
     for (size_t l = 0; l < model.links.size(); ++l) {
@@ -221,7 +229,8 @@ void BulletWorld::Impl::BuildMultiBody() {
     collider->setFriction(1.0);  // combined with the ground's: friction = options.friction
     collider->setRestitution(0.0);
     shapes.push_back(std::move(compound));
-    world.addCollisionObject(collider.get(), kRobotGroup, kGroundGroup);
+    const int others = group[bi] == kRobotGroup ? 0 : all_limbs & ~group[bi];
+    world.addCollisionObject(collider.get(), group[bi], kGroundGroup | others);
     if (bullet_index < 0) {
       body->setBaseCollider(collider.get());
     } else {
@@ -267,19 +276,47 @@ void BulletWorld::Impl::BuildMultiBody() {
   }
 }
 
+std::vector<int> BulletWorld::Impl::LimbGroups() const {
+  std::vector<int> group(bodies.size(), kRobotGroup);
+  int limbs = 0;
+  for (const std::string& name : options.self_collision_links) {
+    const auto link = std::find_if(model.links.begin(), model.links.end(),
+                                   [&](const UrdfLink& l) { return l.name == name; });
+    if (link == model.links.end()) {
+      throw InputError("self-collision link '" + name + "' is not a link of the model");
+    }
+    const int limb = body_of_link[static_cast<size_t>(link - model.links.begin())];
+    if (limb == 0) throw InputError("self-collision link '" + name + "' is part of the root body");
+    group[static_cast<size_t>(limb)] = 1 << std::min(kFirstLimbBit + limbs++, kLastLimbBit);
+  }
+  // Parents come before their children: a limb's bodies take its bit.
+  for (size_t bi = 1; bi < bodies.size(); ++bi) {
+    const UrdfJoint& joint = model.joints[static_cast<size_t>(bodies[bi].parent_joint)];
+    const int parent = group[static_cast<size_t>(body_of_link[static_cast<size_t>(joint.parent_link)])];
+    if (group[bi] == kRobotGroup) group[bi] = parent;
+  }
+  return group;
+}
+
 void BulletWorld::Impl::UpdateBodyPoses() {
   MultiBodyPoses(*body, scratch_world_to_local, X_W_B);
 }
 
 void BulletWorld::Impl::CollectContacts() {
   contacts.clear();
+  self_contact_force = 0.0;
   const double dt = options.dt;
   const int manifold_count = dispatcher.getNumManifolds();
   for (int m = 0; m < manifold_count; ++m) {
     const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
     const bool ground_is_a = manifold->getBody0() == ground.get();
     const bool ground_is_b = manifold->getBody1() == ground.get();
-    if (!ground_is_a && !ground_is_b) continue;
+    if (!ground_is_a && !ground_is_b) {  // two links of the robot
+      for (int p = 0; p < manifold->getNumContacts(); ++p) {
+        self_contact_force += std::max(0.0, manifold->getContactPoint(p).m_appliedImpulse) / dt;
+      }
+      continue;
+    }
     const auto* collider =
         btMultiBodyLinkCollider::upcast(ground_is_a ? manifold->getBody1() : manifold->getBody0());
     if (collider == nullptr) continue;
@@ -340,7 +377,7 @@ BulletWorld::BulletWorld(const UrdfModel& model, const WorldOptions& options)
   ground_info.m_friction = options.friction;
   ground_info.m_restitution = 0.0;
   w.ground = std::make_unique<btRigidBody>(ground_info);
-  w.world.addRigidBody(w.ground.get(), kGroundGroup, kRobotGroup);
+  w.world.addRigidBody(w.ground.get(), kGroundGroup, ~kGroundGroup);
 
   w.GroupBodies();
   w.BuildMultiBody();
@@ -380,6 +417,7 @@ void BulletWorld::SetState(const Iso3& X_W_root, std::span<const double> q_joint
   }
   w.world.updateAabbs();
   w.contacts.clear();
+  w.self_contact_force = 0.0;
   w.UpdateBodyPoses();
 }
 
@@ -477,5 +515,6 @@ MomentumState BulletWorld::Momentum() const {
 }
 
 const std::vector<ContactPoint>& BulletWorld::Contacts() const { return impl_->contacts; }
+double BulletWorld::SelfContactForce() const { return impl_->self_contact_force; }
 
 }  // namespace naowalk::sim

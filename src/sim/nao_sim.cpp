@@ -26,7 +26,7 @@ int BodyAnchor(const UrdfModel& model, int link) {
   }
 }
 
-WorldOptions ToWorldOptions(const SimOptions& o) {
+WorldOptions ToWorldOptions(const SimOptions& o, const UrdfModel& model) {
   WorldOptions w;
   w.dt = o.dt;
   w.solver_iterations = o.solver_iterations;
@@ -36,6 +36,13 @@ WorldOptions ToWorldOptions(const SimOptions& o) {
   w.reference_solver = o.reference_solver;
   w.friction = o.friction;
   w.gravity = o.gravity;
+  if (o.self_collision) {
+    // The legs, each from the link below its HipYawPitch joint.
+    for (const std::string_view hip : {kLegJointNames[0], kLegJointNames[kLegJointCount / 2]}) {
+      const UrdfJoint& joint = model.joints[static_cast<size_t>(model.JointIndex(hip))];
+      w.self_collision_links.push_back(model.links[static_cast<size_t>(joint.child_link)].name);
+    }
+  }
   return w;
 }
 
@@ -60,7 +67,7 @@ struct NaoSim::Impl {
   Vec3 previous_v_W_imu = Vec3::Zero();
 
   Impl(const UrdfModel& loaded, const SimOptions& options)
-      : world(loaded, ToWorldOptions(options)), model(world.Model()),
+      : world(loaded, ToWorldOptions(options, loaded)), model(world.Model()),
         fsr(options.fsr_noise, options.fsr_range_max, options.seed) {}
 
   void ResetHistory();
@@ -101,6 +108,7 @@ void NaoSim::Impl::UpdateTruth() {
       t.other_contact_force += c.normal_force;
     }
   }
+  t.self_contact_force = world.SelfContactForce();
   fsr_readings = fsr.Read(normal_force, p_S_cop);
 
   const MomentumState momentum = world.Momentum();

@@ -73,6 +73,9 @@ void RobotConstraintSolver::convertContacts(btPersistentManifold** manifolds, in
   }
   for (int i = 0; i < count; ++i) {
     btPersistentManifold* manifold = manifolds[i];
+    // Overlapping bounding boxes without contact points (the two legs close together) give no
+    // rows on either path.
+    if (manifold->getNumContacts() == 0) continue;
     if (fast_rows_ && IsRobotGroundContact(*manifold)) {
       AddRobotGroundContact(*manifold, info);
       continue;

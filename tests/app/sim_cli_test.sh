@@ -26,6 +26,7 @@ grep -q "^stand: 0.500 s simulated, 0.5 ms steps, bullet solver, 30 iterations, 
   "$tmp/bullet.txt" || fail "stand --solver bullet: $(head -1 "$tmp/bullet.txt")"
 grep -q "^fell: no" "$tmp/bullet.txt" || fail "stand --solver bullet: $(cat "$tmp/bullet.txt")"
 grep -q '"solver": "bullet",' "$tmp/bullet/stand.json" || fail "stand.json: solver"
+grep -q '"self_collision": true,' "$tmp/bullet/stand.json" || fail "stand.json: self_collision"
 grep -q '"samples": 801' "$tmp/bullet/stand.json" || fail "stand.json: 0.5 ms steps"
 
 expect_error() {

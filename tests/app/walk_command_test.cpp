@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -176,6 +177,9 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
     force_sum += t.total_force;
   }
   CHECK(cop_frame_error < 1e-9);
+  // The feet pass 24 mm apart: the legs never touch in the default walk.
+  CHECK(std::all_of(truth.begin(), truth.end(),
+                    [](const naowalk::sim_truth_t& t) { return t.self_contact_force == 0.0; }));
   CHECK(zmp_cop_distance < 0.002);
   // Exact encoders: forward kinematics of the measured angles (the DH model) puts the torso and
   // the swing sole where Bullet has them.
@@ -231,10 +235,13 @@ TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-it
   CHECK(standard.params.solver == "naowalk");
   CHECK(standard.params.solver_iterations == 20);
   CHECK(standard.params.friction == 0.9);
+  CHECK(standard.params.self_collision);
   CHECK(standard.distance_m > 0.1);
 
   // Bullet's own solver walks the same plan, to within millimetres but not bit for bit.
-  const Walk bullet = walk("bullet", "--solver bullet --solver-iterations 30 --friction 0.7");
+  const Walk bullet =
+      walk("bullet", "--solver bullet --solver-iterations 30 --friction 0.7 --self-collision off");
+  CHECK_FALSE(bullet.params.self_collision);
   CHECK(bullet.params.solver == "bullet");
   CHECK(bullet.params.solver_iterations == 30);
   CHECK(bullet.params.friction == 0.7);
@@ -373,6 +380,7 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--dt 0.003", "--dt must be a divisor of the 0.02 s control period"},
       {"--seed -1", "--seed must be >= 0"},
       {"--encoders coarse", "--encoders must be exact or quantised, got 'coarse'"},
+      {"--self-collision yes", "--self-collision must be on or off, got 'yes'"},
   };
   for (const Case& c : cases) {
     const Run run = Naowalk(dir, WalkArgs(dir, c.args));

@@ -58,6 +58,7 @@ inline walk_params_t SampleParams(std::mt19937_64& rng, std::int64_t utime) {
   msg.solver = rng() % 2 ? "naowalk" : "bullet";
   msg.solver_iterations = static_cast<std::int32_t>(rng() % 100) + 1;
   msg.friction = Uniform(rng, 0.0, 2.0);
+  msg.self_collision = rng() % 2;
   msg.urdf = "urdf/nao.urdf";
   msg.version = "0.1.0";
   return msg;
@@ -142,6 +143,7 @@ inline sim_truth_t SampleTruth(std::mt19937_64& rng, std::int64_t utime) {
   FillUniform(rng, msg.cop_W, -0.5, 0.5);
   msg.total_force = msg.foot_force[0] + msg.foot_force[1];
   msg.other_contact_force = Uniform(rng, 0.0, 5.0);
+  msg.self_contact_force = Uniform(rng, 0.0, 5.0);
   msg.zmp_valid = rng() % 2;
   FillUniform(rng, msg.zmp_W, -0.5, 0.5);
   FillUniform(rng, msg.com_W, -0.5, 0.5);

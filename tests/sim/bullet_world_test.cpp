@@ -199,6 +199,13 @@ TEST_CASE("bad world options are rejected by name", "[sim]") {
   options = WorldOptions{};
   options.solver_iterations = 0;
   CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("solver_iterations"));
+  options = WorldOptions{};
+  options.self_collision_links = {"LPelvis", "no_such_link"};
+  CHECK_THROWS_WITH(BulletWorld(model, options),
+                    Catch::Contains("self-collision link 'no_such_link' is not a link of the model"));
+  options.self_collision_links = {"torso"};
+  CHECK_THROWS_WITH(BulletWorld(model, options),
+                    Catch::Contains("self-collision link 'torso' is part of the root body"));
 }
 
 }  // namespace

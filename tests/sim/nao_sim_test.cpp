@@ -230,6 +230,43 @@ TEST_CASE("encoder quantisation puts measured angles on the 0.1 degree grid", "[
   }
 }
 
+// Swings both legs inward to their HipRoll limits while the robot falls from 1 m (0.3 s, the feet
+// stay in the air). Returns the smallest lateral distance of the left sole frame from the right
+// one in the torso frame (m; < 0: crossed) and the largest force between the legs (N).
+std::pair<double, double> LegsSwungTogether(bool self_collision) {
+  SimOptions options;
+  options.self_collision = self_collision;
+  NaoSim sim(options);
+  const std::vector<double> q(sim.Model().joints.size(), 0.0);
+  Iso3 X_W_torso = Iso3::Identity();
+  X_W_torso.translation() = Vec3(0, 0, 1.0);
+  sim.PoseRobot(X_W_torso, q);
+  sim.SetJointTarget("LHipRoll", -0.379, 1.0);  // both limits: -21.74 / +21.74 degrees
+  sim.SetJointTarget("RHipRoll", 0.379, 1.0);
+  double distance = 1e9, force = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    sim.Advance(0.001);
+    const GroundTruth t = sim.Truth();
+    const Iso3 X_torso_W = t.X_W_torso.inverse();
+    const double y_left = (X_torso_W * t.X_W_sole[0]).translation().y();
+    const double y_right = (X_torso_W * t.X_W_sole[1]).translation().y();
+    distance = std::min(distance, y_left - y_right);
+    force = std::max(force, t.self_contact_force);
+    REQUIRE(t.total_normal_force == 0.0);  // still in the air
+  }
+  return {distance, force};
+}
+
+TEST_CASE("self-collision: the legs stop at each other; without it they pass through", "[sim]") {
+  const auto [apart, force] = LegsSwungTogether(true);
+  const auto [crossed, no_force] = LegsSwungTogether(false);
+  INFO("with: " << apart << " m, " << force << " N; without: " << crossed << " m");
+  CHECK(crossed < 0.0);
+  CHECK(no_force == 0.0);
+  CHECK(apart > 0.05);
+  CHECK(force > 0.0);
+}
+
 TEST_CASE("with no stiffness the robot collapses and is reported fallen", "[sim]") {
   NaoSim sim = StandingSim();
   sim.SetStiffness(0.0);

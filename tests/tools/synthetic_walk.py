@@ -78,6 +78,7 @@ def write(path, seed=3):
     params.fsr_noise, params.fsr_range, params.seed = 0.0, 0.0, seed
     params.encoders = "exact"
     params.solver, params.solver_iterations, params.friction = "naowalk", 20, 0.9
+    params.self_collision = True
     params.urdf, params.version = "urdf/nao.urdf", "synthetic"
     log.write_event(0, "NAOWALK_PARAMS", params.encode())
 

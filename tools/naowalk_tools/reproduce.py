@@ -28,6 +28,7 @@ FLAG_FIELDS = [
     ("z-eps", "z_eps"), ("angles", "angles_source"), ("fsr-filter", "fsr_filter"), ("fsr-noise", "fsr_noise"),
     ("fsr-range", "fsr_range"), ("encoders", "encoders"),
     ("dt", "dt"), ("solver", "solver"), ("solver-iterations", "solver_iterations"), ("friction", "friction"),
+    ("self-collision", "self_collision"),
     ("seed", "seed"),
 ]
 

@@ -5,12 +5,13 @@
 // Construction: links joined by fixed joints become one rigid body (masses and inertias lumped);
 // each body's frame is its CoM with principal axes (Bullet takes a diagonal inertia). Collision
 // shapes: box, cylinder, sphere, and meshes as assimp-loaded convex hulls; the robot collides with
-// the ground only. Revolute limits are joint-limit constraint rows; a mimic joint is held to its
+// the ground and, between the limbs named in self_collision_links, with itself. Revolute limits are joint-limit constraint rows; a mimic joint is held to its
 // master by an exact coupling row (a hard coupling: one motor drives both); independent joints
 // have a torque-limited motor each.
 
 #include <memory>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "naowalk/sim/urdf_model.hpp"
@@ -37,6 +38,11 @@ struct WorldOptions {
   bool reference_solver = false;
   double friction = 0.9;              // Coulomb friction between robot and ground
   double gravity = 9.81;              // m/s^2, along -z
+  // Limbs that collide with each other, each named by its first link: the links from there down
+  // the tree collide with the links of the other limbs named here, never with their own limb or
+  // the rest of the robot. Empty: no self-collision. A step with such a contact is solved by
+  // Bullet's own solver.
+  std::vector<std::string> self_collision_links;
 };
 
 // One contact point between a robot link and the ground after a step.
@@ -100,8 +106,10 @@ class BulletWorld {
   // Mass, CoM and momenta of the robot now.
   MomentumState Momentum() const;
 
-  // The contact points of the last step (points without force are left out).
+  // The ground's contact points of the last step (points without force are left out).
   const std::vector<ContactPoint>& Contacts() const;
+  // Sum of the normal forces between the robot's own links in the last step, N.
+  double SelfContactForce() const;
 
   // Number of Bullet links (rigid bodies other than the base) in the multibody.
   int BodyCount() const;

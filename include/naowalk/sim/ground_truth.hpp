@@ -36,6 +36,7 @@ struct GroundTruth {
   double total_normal_force = 0.0;                      // N, both feet
   Vec3 p_W_cop = Vec3::Zero();                          // CoP of both feet together, m
   double other_contact_force = 0.0;                     // N, normal force on the other links
+  double self_contact_force = 0.0;                      // N, between the robot's own links
   bool zmp_valid = false;                               // false while the ground carries no weight
   Vec3 p_W_zmp = Vec3::Zero();                          // ZMP from the momentum rate, on z = 0, m
   Vec3 p_W_com = Vec3::Zero();                          // whole-body CoM, m

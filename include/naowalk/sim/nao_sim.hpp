@@ -29,6 +29,7 @@ struct SimOptions {
   double solver_residual = 1e-7;      // the solver stops early below this squared residual
   bool reference_solver = false;      // Bullet's own solver instead of the fast one (WorldOptions)
   double friction = 0.9;              // robot-ground Coulomb friction
+  bool self_collision = true;         // one leg collides with the other
   double gravity = 9.81;              // m/s^2
   std::uint64_t seed = 0;             // seeds the FSR noise model
   FsrNoise fsr_noise{};               // off by default
