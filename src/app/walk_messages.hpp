@@ -19,6 +19,8 @@ namespace naowalk::app {
 // What the simulation knows at a cycle, expressed in that cycle's support-sole frame.
 struct CycleTruth {
   Iso3 X_W_torso = Iso3::Identity();  // torso pose in the world
+  Vec3 p_S_torso = Vec3::Zero();      // torso position, m
+  Vec3 p_S_swing = Vec3::Zero();      // the other (moving) sole's position, m
   bool cop_valid = false;             // any contact force at all
   Vec2 cop_S = Vec2::Zero();          // contact CoP of both feet, m
   Vec2 zmp_S = Vec2::Zero();          // ZMP from the contact wrench, m

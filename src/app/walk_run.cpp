@@ -1,6 +1,8 @@
 #include "walk_run.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -36,6 +38,8 @@ CycleTruth TruthInSupportFrame(const sim::GroundTruth& truth, Foot support) {
   const std::array<Iso3, 2> X_S_sole{X_S_W * truth.X_W_sole[0], X_S_W * truth.X_W_sole[1]};
   const std::array<bool, 2> contact{truth.feet[0].normal_force > kContactForceN,
                                     truth.feet[1].normal_force > kContactForceN};
+  out.p_S_torso = X_S_W * truth.X_W_torso.translation();
+  out.p_S_swing = X_S_sole[1 - static_cast<std::size_t>(support)].translation();
   out.cop_valid = truth.total_normal_force > kContactForceN;
   out.cop_S = (X_S_W * truth.p_W_cop).head<2>();
   out.zmp_S = (X_S_W * truth.p_W_zmp).head<2>();
@@ -140,6 +144,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   naowalk::sim_truth_t truth_msg;
   double cop_error_sum = 0.0, cop_error_ds_sum = 0.0;
   int cop_error_count = 0, cop_error_ds_count = 0;
+  double torso_tracking_sq_sum = 0.0, swing_tracking_sq_sum = 0.0;
 
   WalkSummary summary;
   const WallClock::time_point wall_start = WallClock::now();
@@ -165,6 +170,11 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
     stats.Add(margin_valid, record.stability.margin_m, truth.margin_valid, truth.margin_m,
               record.ik_ok, record.ik.iterations, record.timing.cycle_us, record.q_warm,
               record.q_measured);
+    // The plan (eqs. 76-81) against where the simulation has the torso and the moving sole.
+    const double swing_error = (record.desired.X_S_swing.translation() - truth.p_S_swing).norm();
+    torso_tracking_sq_sum += (record.desired.X_S_torso.translation() - truth.p_S_torso).squaredNorm();
+    swing_tracking_sq_sum += swing_error * swing_error;
+    summary.swing_tracking_max_m = std::max(summary.swing_tracking_max_m, swing_error);
     if (margin_valid && truth.cop_valid) {
       const double error = (record.stability.cop_S - truth.cop_S).norm();
       cop_error_sum += error;
@@ -225,6 +235,10 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   summary.cycle_us_median = stats.CycleUsQuantile(0.5);
   summary.cycle_us_p99 = stats.CycleUsQuantile(0.99);
   summary.tracking_rms_rad = stats.TrackingRms();
+  if (stats.cycles > 0) {
+    summary.torso_tracking_rms_m = std::sqrt(torso_tracking_sq_sum / stats.cycles);
+    summary.swing_tracking_rms_m = std::sqrt(swing_tracking_sq_sum / stats.cycles);
+  }
   summary.real_time_factor = wall_s > 0.0 ? t_reached / wall_s : 0.0;
   summary.cycles = stats.cycles;
   return summary;

@@ -39,6 +39,9 @@ std::string SummaryJson(const WalkSummary& s) {
     out << (i ? ", " : "") << "\"" << kLegJointNames[i] << "\": " << s.tracking_rms_rad[i];
   }
   out << "},\n";
+  number("torso_tracking_rms_m", s.torso_tracking_rms_m);
+  number("swing_tracking_rms_m", s.swing_tracking_rms_m);
+  number("swing_tracking_max_m", s.swing_tracking_max_m);
   number("real_time_factor", s.real_time_factor);
   out << "  \"cycles\": " << s.cycles << "\n}\n";
   return out.str();
@@ -64,6 +67,9 @@ std::string SummaryText(const WalkSummary& s) {
   out << "margin (ground truth) min " << 1e3 * s.margin_gt_min_m << " mm, mean "
       << 1e3 * s.margin_gt_mean_m << " mm; FSR CoP error mean " << 1e3 * s.cop_error_mean_m
       << " mm\n";
+  out << "plan vs ground truth: torso RMS " << 1e3 * s.torso_tracking_rms_m
+      << " mm, moving sole RMS " << 1e3 * s.swing_tracking_rms_m << " mm, max "
+      << 1e3 * s.swing_tracking_max_m << " mm\n";
   out << "IK failures " << s.ik_failures << ", iterations mean " << s.ik_iterations_mean
       << "; cycle median " << s.cycle_us_median << " us, p99 " << s.cycle_us_p99 << " us\n";
   out << "real time factor " << s.real_time_factor << "\n";

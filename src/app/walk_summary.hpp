@@ -29,6 +29,10 @@ struct WalkSummary {
   double cycle_us_median = 0.0;
   double cycle_us_p99 = 0.0;
   LegAngles tracking_rms_rad = LegAngles::Zero();  // per joint: reference - measured
+  // The planned torso and moving-sole positions against the simulation's, support-sole frame.
+  double torso_tracking_rms_m = 0.0;
+  double swing_tracking_rms_m = 0.0;
+  double swing_tracking_max_m = 0.0;
   double real_time_factor = 0.0;  // simulated s per wall-clock s
   int cycles = 0;
 };

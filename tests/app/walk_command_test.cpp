@@ -177,6 +177,26 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
     force_sum += t.total_force;
   }
   CHECK(cop_frame_error < 1e-9);
+  // The summary's plan-vs-truth tracking, recomputed from the log: open loop, the torso and the
+  // moving sole follow the plan to millimetres.
+  double torso_sq_sum = 0.0, swing_sq_sum = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const int support = stability[i].support_foot;
+    const naowalk::Vec3 torso = InSupportFrame(truth[i], support, truth[i].p_W_torso);
+    const naowalk::Vec3 swing = InSupportFrame(truth[i], support, truth[i].p_W_sole[1 - support]);
+    torso_sq_sum += (torso - ToVec3(states[i].p_S_torso_ref)).squaredNorm();
+    swing_sq_sum += (swing - ToVec3(states[i].p_S_swing_ref)).squaredNorm();
+  }
+  const double cycles = static_cast<double>(truth.size());
+  const double torso_rms = JsonNumber(summary, "torso_tracking_rms_m");
+  const double swing_rms = JsonNumber(summary, "swing_tracking_rms_m");
+  CHECK(torso_rms == Approx(std::sqrt(torso_sq_sum / cycles)).epsilon(1e-6));
+  CHECK(swing_rms == Approx(std::sqrt(swing_sq_sum / cycles)).epsilon(1e-6));
+  CHECK(torso_rms > 0.0);
+  CHECK(torso_rms < 0.01);
+  CHECK(swing_rms > 0.0);
+  CHECK(swing_rms < 0.01);
+  CHECK(JsonNumber(summary, "swing_tracking_max_m") >= swing_rms);
   // The feet pass 24 mm apart: the legs never touch in the default walk.
   CHECK(std::all_of(truth.begin(), truth.end(),
                     [](const naowalk::sim_truth_t& t) { return t.self_contact_force == 0.0; }));

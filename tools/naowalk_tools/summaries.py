@@ -9,7 +9,7 @@ from . import analysis, logreader
 SUMMARY_KEYS = [
     "steps_planned", "steps_completed", "fell", "fall_time_s", "distance_m", "margin_min_m",
     "margin_mean_m", "margin_gt_min_m", "ik_failures", "ik_iterations_mean", "cycle_us_median",
-    "cycle_us_p99", "tracking_rms_rad", "real_time_factor",
+    "cycle_us_p99", "tracking_rms_rad", "torso_tracking_rms_m", "swing_tracking_rms_m", "real_time_factor",
 ]
 # Columns computed from the log over the walking cycles (analysis.margin_stats).
 LOG_KEYS = ["margin_p5_m", "margin_gt_p5_m", "margin_error_rms_m", "margin_error_max_over_m"]
