@@ -10,7 +10,7 @@ from png_check import assert_plot_png
 
 import synthetic_walk
 
-PLOTS = ("margin.png", "cop.png", "tracking.png", "timing.png")
+PLOTS = ("margin.png", "cop.png", "tracking.png", "pose.png", "timing.png")
 CHANNEL_TYPES = {"NAOWALK_PARAMS": "walk_params_t", "NAOWALK_STATE": "walk_state_t",
                  "NAOWALK_STABILITY": "stability_t", "NAOWALK_TIMING": "controller_timing_t"}
 

@@ -8,7 +8,7 @@ import numpy as np
 
 from conftest import run_tool
 from lcm_fields import expected_columns
-from naowalk_tools import logreader
+from naowalk_tools import analysis, logreader
 from png_check import assert_plot_png
 
 CHANNEL_TYPES = {"NAOWALK_PARAMS": "walk_params_t", "NAOWALK_STATE": "walk_state_t",
@@ -30,11 +30,23 @@ def test_reader_finds_every_channel_of_a_short_walk(short_walk):
     assert log.state.array("q_measured").shape == (len(log.state), 12)
 
 
+def test_pose_tracking_puts_the_truth_in_the_support_frame(short_walk):
+    log = logreader.read_log(short_walk[0])
+    pose = analysis.pose_tracking(log)
+    assert len(pose["t"]) == len(log.state) > 50
+    for part in (0, 1):
+        # Exact encoders: forward kinematics of the measured angles is where the simulation has them.
+        assert np.abs(pose["truth"][part] - pose["estimated"][part]).max() < 1e-6
+        # The plan is followed to millimetres, not exactly.
+        error = np.abs(pose["truth"][part] - pose["planned"][part])
+        assert 1e-5 < error.max() < 0.02
+
+
 def test_plots_and_csv_of_a_short_walk(short_walk, tmp_path):
     path, _, _ = short_walk
     result = run_tool("plot", path, "--out", tmp_path, "--csv")
     assert result.returncode == 0, result.stderr
-    for name in ("margin.png", "cop.png", "tracking.png", "timing.png"):
+    for name in ("margin.png", "cop.png", "tracking.png", "pose.png", "timing.png"):
         assert_plot_png(os.path.join(tmp_path, name))
     log = logreader.read_log(path)
     counts = {"num_joints": 12, "num_aos_points": max(log.stability.array("num_aos_points"))}

@@ -1,5 +1,6 @@
 """Quantities derived from a decoded walk log: margin series and statistics over the walking
-cycles, world-frame CoP and support polygons, joint tracking errors, controller timing."""
+cycles, world-frame CoP and support polygons, joint tracking errors, planned against estimated
+and true poses, controller timing."""
 import numpy as np
 
 # LCM constants (lcmtypes/naowalk/*.lcm).
@@ -163,6 +164,32 @@ def tracking_errors(log, joint):
     rows = np.arange(len(state))
     return (state.t, commanded[rows, column] - measured[rows, column],
             reference[rows, column] - measured[rows, column])
+
+
+def pose_tracking(log):
+    """Torso and moving-sole positions in the support-sole frame (m) per state message: {"t": s,
+    "planned": (torso (n,3), sole (n,3)), "estimated": forward kinematics of the measured angles,
+    "truth": the simulation's (NaN rows where the log has no NAOWALK_TRUTH message of that utime;
+    a real robot's log has none)}."""
+    state = log.state
+    planned = (state.array("p_S_torso_ref").astype(float), state.array("p_S_swing_ref").astype(float))
+    estimated = (state.array("p_S_torso").astype(float), state.array("p_S_swing").astype(float))
+    truth = (np.full((len(state), 3), np.nan), np.full((len(state), 3), np.nan))
+    i_state, i_truth = matched_indices(state, log.truth)
+    if len(i_state):
+        t = log.truth
+        support = state.array("support_foot")[i_state].astype(int)
+        rows = np.arange(len(i_state))
+        p_W_sole = t.array("p_W_sole").astype(float)[i_truth]
+        R_W_sole = quaternion_to_matrix(t.array("q_W_sole")[i_truth])
+        R_WS, p_WS = R_W_sole[rows, support], p_W_sole[rows, support]
+
+        def in_support(p_W):
+            return np.einsum("nji,nj->ni", R_WS, p_W - p_WS)  # R_WS^T (p - p_WS)
+
+        truth[0][i_state] = in_support(t.array("p_W_torso").astype(float)[i_truth])
+        truth[1][i_state] = in_support(p_W_sole[rows, 1 - support])
+    return {"t": state.t, "planned": planned, "estimated": estimated, "truth": truth}
 
 
 def rms(values):

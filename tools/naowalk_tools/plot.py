@@ -1,5 +1,6 @@
 """tools/plot LOG [--out DIR] [--csv] [--joint NAME ...]: plots of one walk log (margin, CoP
-path, tracking errors, controller time) and optionally a CSV of every channel."""
+path, tracking errors, planned / estimated / true poses, controller time) and optionally a CSV of
+every channel."""
 import argparse
 import os
 

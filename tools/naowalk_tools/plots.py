@@ -1,7 +1,7 @@
 """PNG plots of walk logs (matplotlib, Agg backend: no display needed).
 
 Single log: margin vs time, CoP path over the support polygons seen from above, joint tracking
-errors, controller time per cycle. Several logs: overlaid margins (paper Figures 10-19) and
+errors, planned / estimated / true torso and moving-sole positions, controller time per cycle. Several logs: overlaid margins (paper Figures 10-19) and
 overlaid controller times (Figures 20-21)."""
 import os
 
@@ -97,6 +97,34 @@ def plot_tracking(log, path, joints=TRACKED_JOINTS):
     return _save(fig, path)
 
 
+def plot_pose(log, path):
+    """Torso and moving-sole x y z (mm) in the support-sole frame vs time: the plan (eqs. 76-81),
+    forward kinematics of the measured angles, and the simulation's truth when the log has it."""
+    pose = analysis.pose_tracking(log)
+    t = pose["t"]
+    fig, axes = plt.subplots(3, 2, figsize=(12, 8), sharex=True, squeeze=False)
+    for column, (part, name) in enumerate(((0, "torso"), (1, "moving sole"))):
+        for row, axis in enumerate("xyz"):
+            ax = axes[row, column]
+            _shade_single_support(ax, log)
+            ax.plot(t, pose["planned"][part][:, row] * 1e3, lw=1.2, label="planned")
+            ax.plot(t, pose["estimated"][part][:, row] * 1e3, lw=0.9, ls="--",
+                    label="estimated (FK of measured angles)")
+            truth = pose["truth"][part][:, row]
+            if np.isfinite(truth).any():
+                ax.plot(t, truth * 1e3, lw=0.9, ls=":", color="k", label="ground truth (simulation)")
+                error = analysis.rms(truth - pose["planned"][part][:, row]) * 1e3
+                ax.text(0.01, 0.96, "planned - true: RMS %.1f mm" % error, transform=ax.transAxes,
+                        va="top", fontsize="x-small", bbox={"facecolor": "white", "alpha": 0.8, "lw": 0})
+            ax.set_ylabel("%s %s [mm]" % (name, axis))
+    axes[0, 0].legend(loc="lower right", fontsize="x-small")
+    axes[0, 0].set_title("torso in the support-sole frame", fontsize="medium")
+    axes[0, 1].set_title("moving sole in the support-sole frame", fontsize="medium")
+    for ax in axes[-1]:
+        ax.set_xlabel("simulated time [s]")
+    return _save(fig, path)
+
+
 def plot_timing(log, path):
     """Controller time per cycle (us, log scale) vs cycle number, whole cycle and its parts."""
     timing = log.timing
@@ -118,12 +146,13 @@ def plot_timing(log, path):
 
 
 def plot_log(log, out_dir, joints=TRACKED_JOINTS):
-    """The four plots of one log into out_dir; returns {name: path}."""
+    """The five plots of one log into out_dir; returns {name: path}."""
     os.makedirs(out_dir, exist_ok=True)
     return {
         "margin": plot_margin(log, os.path.join(out_dir, "margin.png")),
         "cop": plot_cop(log, os.path.join(out_dir, "cop.png")),
         "tracking": plot_tracking(log, os.path.join(out_dir, "tracking.png"), joints),
+        "pose": plot_pose(log, os.path.join(out_dir, "pose.png")),
         "timing": plot_timing(log, os.path.join(out_dir, "timing.png")),
     }
 
