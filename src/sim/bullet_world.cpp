@@ -292,8 +292,8 @@ std::vector<int> BulletWorld::Impl::LimbGroups() const {
   // Parents come before their children: a limb's bodies take its bit.
   for (size_t bi = 1; bi < bodies.size(); ++bi) {
     const UrdfJoint& joint = model.joints[static_cast<size_t>(bodies[bi].parent_joint)];
-    const int parent = group[static_cast<size_t>(body_of_link[static_cast<size_t>(joint.parent_link)])];
-    if (group[bi] == kRobotGroup) group[bi] = parent;
+    const size_t parent = static_cast<size_t>(body_of_link[static_cast<size_t>(joint.parent_link)]);
+    if (group[bi] == kRobotGroup) group[bi] = group[parent];
   }
   return group;
 }
