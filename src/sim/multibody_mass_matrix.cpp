@@ -89,7 +89,6 @@ void MultiBodyMassMatrix::Update(const btMultiBody& body) {
     M_.block<6, 1>(0, col) = base;
     M_.block<1, 6>(col, 0) = base.transpose();
   }
-  c_base_ = c_base;
   if (branches_.empty() && links > 0) FindBranches(body);
   Invert();
 }
@@ -187,7 +186,7 @@ void MultiBodyMassMatrix::ContactJacobian(const btMultiBody& body, int link, con
   for (int k = link; k >= 0; k = body.getParent(k)) {
     jacobian[6 + body.getLink(k).m_dofOffset] = motion_[static_cast<size_t>(k)].dot(wrench);
   }
-  const Eigen::Vector3d angular = wrench.head<3>() - c_base_.cross(d);
+  const Eigen::Vector3d angular = wrench.head<3>() - X_W_B_[0].translation().cross(d);
   for (int i = 0; i < 3; ++i) {
     jacobian[i] = angular(i);
     jacobian[3 + i] = d(i);

@@ -1,7 +1,7 @@
 #pragma once
 // The joint-space mass matrix M(q) of a floating-base btMultiBody with revolute joints, in
 // Bullet's own generalized velocities u = (base angular velocity in W, base CoM velocity in W,
-// joint rates in dof order), and its Cholesky factor (private to src/sim).
+// joint rates in dof order), and its inverse (private to src/sim).
 //
 // Bullet's constraint solver needs the response M^-1 J^T of the robot to every constraint row;
 // btMultiBody::calcAccelerationDeltasMultiDof computes one such response by an articulated-body
@@ -76,7 +76,6 @@ class MultiBodyMassMatrix {
   std::vector<Vec6, Eigen::aligned_allocator<Vec6>> motion_;      // per link: its joint's axis
   std::vector<btQuaternion> world_to_local_;
   std::vector<Iso3> X_W_B_;  // body poses (CoM, principal axes) in W
-  Eigen::Vector3d c_base_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace naowalk::sim

@@ -366,7 +366,7 @@ btScalar RobotConstraintSolver::solveSingleIteration(int iteration, btCollisionO
                                 joint_jacobians_[static_cast<size_t>(j)]);
     residual = std::max(residual, r * r);
   }
-  if (robot_ != nullptr) robot_->setPosUpdated(false);
+  robot_->setPosUpdated(false);  // the fast path runs only with a robot
   return residual;
 }
 

@@ -16,9 +16,9 @@
 // the contacts and friction that disturb them.
 // Anything else (another multibody, a dynamic rigid body, contact stiffness, rolling friction,
 // articulated warm starting, cached friction directions) falls back to Bullet's own code for
-// that step; the joint rows' responses still come from the mass matrix (the same vectors). Without a robot
-// (SetRobot not called) it is exactly btMultiBodyConstraintSolver: the reference the tests
-// compare with.
+// that step; the joint rows' responses still come from the mass matrix (the same vectors).
+// Without a robot (SetRobot not called) it is exactly btMultiBodyConstraintSolver: the reference
+// the tests compare with.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 

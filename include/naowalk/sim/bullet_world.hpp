@@ -5,9 +5,9 @@
 // Construction: links joined by fixed joints become one rigid body (masses and inertias lumped);
 // each body's frame is its CoM with principal axes (Bullet takes a diagonal inertia). Collision
 // shapes: box, cylinder, sphere, and meshes as assimp-loaded convex hulls; the robot collides with
-// the ground and, between the limbs named in self_collision_links, with itself. Revolute limits are joint-limit constraint rows; a mimic joint is held to its
-// master by an exact coupling row (a hard coupling: one motor drives both); independent joints
-// have a torque-limited motor each.
+// the ground and, between the limbs named in self_collision_links, with itself. Revolute limits
+// are joint-limit constraint rows; a mimic joint is held to its master by an exact coupling row
+// (a hard coupling: one motor drives both); independent joints have a torque-limited motor each.
 
 #include <memory>
 #include <span>
