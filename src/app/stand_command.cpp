@@ -59,7 +59,7 @@ StandSummary RunStand(const StandSettings& settings) {
     robot.Advance(options.dt);
     if (robot.HasFallen()) s.fell = true;
     if (robot.TimeS() < kSettleTime) continue;
-    const sim::GroundTruth truth = robot.Truth();
+    const sim::GroundTruth& truth = robot.Truth();
     const FsrForces fsr = robot.ReadFsrs();
     const double ratio = fsr.sum() / s.weight_n;
     s.fsr_ratio_min = std::min(s.fsr_ratio_min, ratio);

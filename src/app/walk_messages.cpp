@@ -15,8 +15,7 @@ void Copy(const Vec3& v, double (&out)[3]) {
   out[2] = v.z();
 }
 
-void CopyQuaternion(const Mat3& R, double (&out)[4]) {
-  Quat q(R);
+void CopyQuaternion(Quat q, double (&out)[4]) {
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // one sign for plotting: w >= 0
   out[0] = q.w();
   out[1] = q.x();
@@ -26,7 +25,7 @@ void CopyQuaternion(const Mat3& R, double (&out)[4]) {
 
 void CopyPose(const Iso3& X, double (&p)[3], double (&q)[4]) {
   Copy(Vec3(X.translation()), p);
-  CopyQuaternion(X.linear(), q);
+  CopyQuaternion(Quat(X.linear()), q);
 }
 
 // A point that exists only with contact force: zero without it.
@@ -181,7 +180,7 @@ void FillTruth(const sim::GroundTruth& truth, std::int64_t utime, naowalk::sim_t
   Copy(truth.zmp_valid ? truth.p_W_zmp : Vec3::Zero(), msg.zmp_W);
   Copy(truth.p_W_com, msg.com_W);
   Copy(truth.v_W_com, msg.v_com_W);
-  CopyQuaternion(truth.imu.q_W_imu.toRotationMatrix(), msg.q_W_imu);
+  CopyQuaternion(truth.imu.q_W_imu, msg.q_W_imu);
   Copy(truth.imu.omega_imu, msg.omega_imu);
   Copy(truth.imu.specific_force_imu, msg.specific_force_imu);
 }

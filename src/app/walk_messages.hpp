@@ -7,8 +7,8 @@
 #include <string>
 
 #include "naowalk/control/walk_controller.hpp"
-#include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/controller_timing_t.hpp"
+#include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/sim_truth_t.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"

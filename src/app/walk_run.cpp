@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <thread>
@@ -81,7 +80,7 @@ class VideoTap {
   void Offer(const sim::NaoSim& robot, const control::CycleRecord& record,
              const CycleTruth& truth, const lipm::WalkPlan& plan) {
     if (!video_ || video_->FramesDue(robot.TimeS()) == 0) return;
-    const sim::GroundTruth now = robot.Truth();
+    const sim::GroundTruth& now = robot.Truth();
     sim::LinkPoses(robot.Model(), now.X_W_torso, robot.JointAngles(), links_);
     render::WalkFrame frame;
     frame.t = robot.TimeS();
@@ -144,7 +143,6 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   naowalk::sim_truth_t truth_msg;
   double cop_error_sum = 0.0, cop_error_ds_sum = 0.0;
   int cop_error_count = 0, cop_error_ds_count = 0;
-  double torso_tracking_sq_sum = 0.0, swing_tracking_sq_sum = 0.0;
 
   WalkSummary summary;
   const WallClock::time_point wall_start = WallClock::now();
@@ -153,7 +151,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   for (int k = 0; k < cycles; ++k) {
     const double t = k * cycle;
     const control::CycleRecord& record = controller.Cycle(robot, t);
-    const sim::GroundTruth now = robot.Truth();
+    const sim::GroundTruth& now = robot.Truth();  // read before the next Advance
     const CycleTruth truth = TruthInSupportFrame(now, record.sample.support);
     const std::int64_t utime = ToUtime(robot.TimeS());
     FillState(record, plan, truth, utime, state_msg);
@@ -171,10 +169,8 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
               record.ik_ok, record.ik.iterations, record.timing.cycle_us, record.q_warm,
               record.q_measured);
     // The plan (eqs. 76-81) against where the simulation has the torso and the moving sole.
-    const double swing_error = (record.desired.X_S_swing.translation() - truth.p_S_swing).norm();
-    torso_tracking_sq_sum += (record.desired.X_S_torso.translation() - truth.p_S_torso).squaredNorm();
-    swing_tracking_sq_sum += swing_error * swing_error;
-    summary.swing_tracking_max_m = std::max(summary.swing_tracking_max_m, swing_error);
+    stats.AddPoseTracking(record.desired.X_S_torso.translation() - truth.p_S_torso,
+                          record.desired.X_S_swing.translation() - truth.p_S_swing);
     if (margin_valid && truth.cop_valid) {
       const double error = (record.stability.cop_S - truth.cop_S).norm();
       cop_error_sum += error;
@@ -235,10 +231,9 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   summary.cycle_us_median = stats.CycleUsQuantile(0.5);
   summary.cycle_us_p99 = stats.CycleUsQuantile(0.99);
   summary.tracking_rms_rad = stats.TrackingRms();
-  if (stats.cycles > 0) {
-    summary.torso_tracking_rms_m = std::sqrt(torso_tracking_sq_sum / stats.cycles);
-    summary.swing_tracking_rms_m = std::sqrt(swing_tracking_sq_sum / stats.cycles);
-  }
+  summary.torso_tracking_rms_m = stats.TorsoTrackingRms();
+  summary.swing_tracking_rms_m = stats.SwingTrackingRms();
+  summary.swing_tracking_max_m = stats.swing_tracking_max_m;
   summary.real_time_factor = wall_s > 0.0 ? t_reached / wall_s : 0.0;
   summary.cycles = stats.cycles;
   return summary;

@@ -55,6 +55,21 @@ double WalkStatistics::CycleUsQuantile(double q) const {
   return sorted[std::min(index, sorted.size() - 1)];
 }
 
+void WalkStatistics::AddPoseTracking(const Vec3& torso_error, const Vec3& swing_error) {
+  ++pose_cycles;
+  torso_tracking_sq_sum += torso_error.squaredNorm();
+  swing_tracking_sq_sum += swing_error.squaredNorm();
+  swing_tracking_max_m = std::max(swing_tracking_max_m, swing_error.norm());
+}
+
+double WalkStatistics::TorsoTrackingRms() const {
+  return pose_cycles == 0 ? 0.0 : std::sqrt(torso_tracking_sq_sum / pose_cycles);
+}
+
+double WalkStatistics::SwingTrackingRms() const {
+  return pose_cycles == 0 ? 0.0 : std::sqrt(swing_tracking_sq_sum / pose_cycles);
+}
+
 LegAngles WalkStatistics::TrackingRms() const {
   if (cycles == 0) return LegAngles::Zero();
   return (tracking_sq_sum / cycles).cwiseSqrt();

@@ -327,7 +327,7 @@ std::vector<double> NaoSim::JointAngles() const {
   return q;
 }
 
-GroundTruth NaoSim::Truth() const { return impl_->truth; }
+const GroundTruth& NaoSim::Truth() const { return impl_->truth; }
 
 bool NaoSim::HasFallen() const {
   const Iso3& X_W_torso = impl_->truth.X_W_torso;

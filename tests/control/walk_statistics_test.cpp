@@ -41,9 +41,20 @@ TEST_CASE("Walk statistics: tracking RMS per joint", "[control]") {
   CHECK(rms[0] == 0.0);
 }
 
+TEST_CASE("Walk statistics: the plan against the true poses, RMS and largest", "[control]") {
+  WalkStatistics stats(2);
+  stats.AddPoseTracking(naowalk::Vec3(0.003, 0.0, 0.004), naowalk::Vec3(0.0, 0.001, 0.0));
+  stats.AddPoseTracking(naowalk::Vec3(0.0, 0.0, 0.0), naowalk::Vec3(0.0, 0.0, -0.002));
+  CHECK(stats.TorsoTrackingRms() == Approx(std::sqrt(0.005 * 0.005 / 2.0)));
+  CHECK(stats.SwingTrackingRms() == Approx(std::sqrt((1e-6 + 4e-6) / 2.0)));
+  CHECK(stats.swing_tracking_max_m == Approx(0.002));
+}
+
 TEST_CASE("Walk statistics are zero before any cycle", "[control]") {
   const WalkStatistics stats(0);
   CHECK(stats.MarginMean() == 0.0);
   CHECK(stats.CycleUsQuantile(0.5) == 0.0);
   CHECK(stats.TrackingRms().isZero());
+  CHECK(stats.TorsoTrackingRms() == 0.0);
+  CHECK(stats.SwingTrackingRms() == 0.0);
 }

@@ -1,11 +1,12 @@
 #pragma once
 // Running statistics of a walk, cycle by cycle, for its summary (issue 6: margins, IK effort,
-// controller time, tracking error per joint, paper §4.5).
+// controller time, tracking error per joint, paper §4.5; the plan against the true poses).
 
 #include <array>
 #include <vector>
 
 #include "naowalk/common/nao_layout.hpp"
+#include "naowalk/common/types.hpp"
 
 namespace naowalk::control {
 
@@ -22,6 +23,10 @@ struct WalkStatistics {
   long ik_iterations_sum = 0;
   std::vector<double> cycle_us;     // one entry per cycle (reserved up front)
   LegAngles tracking_sq_sum = LegAngles::Zero();  // sum of (reference - measured)^2, rad^2
+  int pose_cycles = 0;              // cycles with a true pose to compare the plan with
+  double torso_tracking_sq_sum = 0.0;  // sum of |planned - true torso position|^2, m^2
+  double swing_tracking_sq_sum = 0.0;  // the same for the moving sole, m^2
+  double swing_tracking_max_m = 0.0;
 
   // Reserves room for `expected_cycles` so Add does not allocate in the 50 Hz loop.
   explicit WalkStatistics(int expected_cycles);
@@ -30,6 +35,8 @@ struct WalkStatistics {
   void Add(bool margin_valid, double margin_m, bool truth_valid, double margin_gt_m,
            bool ik_ok, int ik_iterations, double cycle_us_value, const LegAngles& q_reference,
            const LegAngles& q_measured);
+  // One cycle's planned torso and moving-sole positions minus the true ones (same frame), m.
+  void AddPoseTracking(const Vec3& torso_error, const Vec3& swing_error);
 
   double MarginMean() const;           // m; 0 without measured cycles
   double MarginGroundTruthMean() const;
@@ -37,6 +44,8 @@ struct WalkStatistics {
   double IkIterationsMean() const;
   double CycleUsQuantile(double q) const;  // q in [0, 1]; nearest-rank
   LegAngles TrackingRms() const;           // rad per joint
+  double TorsoTrackingRms() const;         // m; 0 without pose cycles
+  double SwingTrackingRms() const;
 };
 
 }  // namespace naowalk::control

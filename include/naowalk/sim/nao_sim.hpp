@@ -96,8 +96,8 @@ class NaoSim : public control::Robot {
   // Every joint angle in model joint order (mimic included, fixed 0), rad.
   std::vector<double> JointAngles() const;
 
-  // The exact state after the last step.
-  GroundTruth Truth() const;
+  // The exact state after the last step (valid until the next Advance, PlaceStanding or PoseRobot).
+  const GroundTruth& Truth() const;
   // Torso origin below 0.2 m, or torso z axis more than 45 degrees from vertical.
   bool HasFallen() const;
   // World pose of every URDF link, for rendering.
