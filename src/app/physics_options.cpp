@@ -28,21 +28,11 @@ void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) 
   RequireFinite("--friction", options.friction);
   RequireInput(options.friction >= 0.0 && options.friction <= 5.0, "--friction", "in [0, 5]",
                options.friction);
-  if (flags.self_collision != "on" && flags.self_collision != "off") {
-    throw InputError("--self-collision must be on or off, got '" + flags.self_collision + "'");
-  }
-  options.self_collision = flags.self_collision == "on";
-  if (flags.solver == "naowalk") {
-    options.reference_solver = false;
-    options.hard_joint_rows_last = true;
-    options.joint_row_passes = 1;
-  } else if (flags.solver == "bullet") {
-    options.reference_solver = true;
-    options.hard_joint_rows_last = false;
-    options.joint_row_passes = 2;
-  } else {
-    throw InputError("--solver must be naowalk or bullet, got '" + flags.solver + "'");
-  }
+  options.self_collision = ChooseBetween("--self-collision", flags.self_collision, "on", "off");
+  const bool naowalk = ChooseBetween("--solver", flags.solver, "naowalk", "bullet");
+  options.reference_solver = !naowalk;
+  options.hard_joint_rows_last = naowalk;
+  options.joint_row_passes = naowalk ? 1 : 2;
 }
 
 std::string SolverName(const sim::SimOptions& options) {

@@ -52,22 +52,12 @@ void Resolve(WalkFlags& f) {
   control::ControllerOptions& c = f.run.controller;
   c.ik_method = ik::ParseIkMethod(f.ik);
   c.measure = f.measure;
-  if (f.angles != "reference" && f.angles != "sensor") {
-    throw InputError("--angles must be reference or sensor, got '" + f.angles + "'");
-  }
-  c.angles = f.angles == "reference" ? control::AngleSource::kReference : control::AngleSource::kSensor;
-  if (f.fsr_filter != "on" && f.fsr_filter != "off") {
-    throw InputError("--fsr-filter must be on or off, got '" + f.fsr_filter + "'");
-  }
-  c.stability.filter_off_ground = f.fsr_filter == "on";
-  if (f.timing != "wall" && f.timing != "off") {
-    throw InputError("--timing must be wall or off, got '" + f.timing + "'");
-  }
-  c.time_cycles = f.timing == "wall";
-  if (f.encoders != "exact" && f.encoders != "quantised") {
-    throw InputError("--encoders must be exact or quantised, got '" + f.encoders + "'");
-  }
-  f.sim.quantise_encoders = f.encoders == "quantised";
+  c.angles = ChooseBetween("--angles", f.angles, "reference", "sensor")
+                 ? control::AngleSource::kReference
+                 : control::AngleSource::kSensor;
+  c.stability.filter_off_ground = ChooseBetween("--fsr-filter", f.fsr_filter, "on", "off");
+  c.time_cycles = ChooseBetween("--timing", f.timing, "wall", "off");
+  f.sim.quantise_encoders = !ChooseBetween("--encoders", f.encoders, "exact", "quantised");
   RequireFinite("--fsr-noise", f.fsr_noise_N);
   RequireInput(f.fsr_noise_N >= 0.0 && f.fsr_noise_N <= 5.0, "--fsr-noise", "in [0, 5] N",
                f.fsr_noise_N);

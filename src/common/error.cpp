@@ -26,6 +26,14 @@ void RequireFinite(std::string_view name, double value) {
   RequireInput(std::isfinite(value), name, "finite", value);
 }
 
+bool ChooseBetween(std::string_view name, std::string_view value, std::string_view first,
+                   std::string_view second) {
+  if (value == first) return true;
+  if (value == second) return false;
+  throw InputError(std::string(name) + " must be " + std::string(first) + " or " +
+                   std::string(second) + ", got '" + std::string(value) + "'");
+}
+
 namespace detail {
 void InvariantFailed(const char* condition, const char* message, const char* file, int line) {
   std::fprintf(stderr, "naowalk: internal error at %s:%d: %s (%s)\n", file, line, message,

@@ -14,6 +14,14 @@ TEST_CASE("RequireInput names the parameter, the requirement and the value", "[c
                          Catch::Message("ts must be > 0, got -1"));
 }
 
+TEST_CASE("ChooseBetween: true for the first word, false for the second, else names both",
+          "[common]") {
+  CHECK(naowalk::ChooseBetween("--timing", "wall", "wall", "off"));
+  CHECK_FALSE(naowalk::ChooseBetween("--timing", "off", "wall", "off"));
+  REQUIRE_THROWS_MATCHES(naowalk::ChooseBetween("--timing", "Wall", "wall", "off"), InputError,
+                         Catch::Message("--timing must be wall or off, got 'Wall'"));
+}
+
 TEST_CASE("RequireFinite rejects NaN and infinity", "[common]") {
   REQUIRE_THROWS_MATCHES(naowalk::RequireFinite("zc", std::numeric_limits<double>::infinity()),
                          InputError, Catch::Message("zc must be finite, got inf"));

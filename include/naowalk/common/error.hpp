@@ -22,6 +22,11 @@ void RequireInput(bool ok, std::string_view name, std::string_view requirement, 
 // Throws InputError "<name> must be finite, got <value>" for NaN or infinity.
 void RequireFinite(std::string_view name, double value);
 
+// A choice between two words: true for `first`, false for `second`; InputError
+// "<name> must be <first> or <second>, got '<value>'" for anything else.
+bool ChooseBetween(std::string_view name, std::string_view value, std::string_view first,
+                   std::string_view second);
+
 namespace detail {
 [[noreturn]] void InvariantFailed(const char* condition, const char* message, const char* file,
                                   int line);
