@@ -70,6 +70,25 @@ std::string WalkArgs(const TempDir& dir, const std::string& extra) {
 
 naowalk::Vec3 ToVec3(const double (&p)[3]) { return {p[0], p[1], p[2]}; }
 
+// Every channel of a walk's log (<dir>/walk.lcmlog), decoded.
+struct DecodedWalk {
+  std::vector<naowalk::walk_params_t> params;
+  std::vector<naowalk::walk_state_t> states;
+  std::vector<naowalk::stability_t> stability;
+  std::vector<naowalk::controller_timing_t> timing;
+  std::vector<naowalk::sim_truth_t> truth;
+};
+
+DecodedWalk DecodeWalk(const TempDir& dir) {
+  using namespace naowalk::lcm_io;
+  const LogContents log = ReadLog(dir.File("walk.lcmlog"));
+  return {DecodeChannel<naowalk::walk_params_t>(log, kParamsChannel),
+          DecodeChannel<naowalk::walk_state_t>(log, kStateChannel),
+          DecodeChannel<naowalk::stability_t>(log, kStabilityChannel),
+          DecodeChannel<naowalk::controller_timing_t>(log, kTimingChannel),
+          DecodeChannel<naowalk::sim_truth_t>(log, kTruthChannel)};
+}
+
 // A world point of a truth message in its cycle's support-sole frame (the truth's sole pose).
 naowalk::Vec3 InSupportFrame(const naowalk::sim_truth_t& t, int support, const double (&p_W)[3]) {
   const naowalk::Quat q_W_S(t.q_W_sole[support][0], t.q_W_sole[support][1], t.q_W_sole[support][2],
@@ -79,17 +98,16 @@ naowalk::Vec3 InSupportFrame(const naowalk::sim_truth_t& t, int support, const d
 
 // The largest distance, over a walk, between the torso and swing sole placed by forward
 // kinematics of the measured angles (walk_state_t) and where the simulation has them, m.
-double FkDistanceFromTruth(const std::vector<naowalk::walk_state_t>& states,
-                           const std::vector<naowalk::stability_t>& stability,
-                           const std::vector<naowalk::sim_truth_t>& truth) {
-  REQUIRE(truth.size() == states.size());
+double FkDistanceFromTruth(const DecodedWalk& walk) {
+  REQUIRE(walk.truth.size() == walk.states.size());
   double largest = 0.0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    const int support = stability[i].support_foot;
-    const naowalk::Vec3 swing = InSupportFrame(truth[i], support, truth[i].p_W_sole[1 - support]);
-    const naowalk::Vec3 torso = InSupportFrame(truth[i], support, truth[i].p_W_torso);
-    largest = std::max({largest, (swing - ToVec3(states[i].p_S_swing)).norm(),
-                        (torso - ToVec3(states[i].p_S_torso)).norm()});
+  for (std::size_t i = 0; i < walk.truth.size(); ++i) {
+    const naowalk::sim_truth_t& t = walk.truth[i];
+    const int support = walk.stability[i].support_foot;
+    const naowalk::Vec3 swing = InSupportFrame(t, support, t.p_W_sole[1 - support]);
+    const naowalk::Vec3 torso = InSupportFrame(t, support, t.p_W_torso);
+    largest = std::max({largest, (swing - ToVec3(walk.states[i].p_S_swing)).norm(),
+                        (torso - ToVec3(walk.states[i].p_S_torso)).norm()});
   }
   return largest;
 }
@@ -122,17 +140,10 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(JsonNumber(summary, "margin_gt_min_m") > -0.005);
 
   // The log: every channel at 50 Hz over the walk, stamped with simulated time.
-  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
-  const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
-      log, naowalk::lcm_io::kParamsChannel);
+  const DecodedWalk walk = DecodeWalk(dir);
+  const auto& [params, states, stability, timing, truth] = walk;
   REQUIRE(params.size() == 1);
   const double duration = 2 * params[0].ts + (params[0].steps - 2) * (params[0].ts + params[0].td);
-  const auto states =
-      naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
-  const auto stability = naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(
-      log, naowalk::lcm_io::kStabilityChannel);
-  const auto timing = naowalk::lcm_io::DecodeChannel<naowalk::controller_timing_t>(
-      log, naowalk::lcm_io::kTimingChannel);
   for (const std::size_t count : {states.size(), stability.size(), timing.size()}) {
     CHECK(std::abs(static_cast<double>(count) - duration * 50.0) <= 1.0);
   }
@@ -158,8 +169,6 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(error_sum / count < 0.005);
 
   // The ground truth next to the estimates: one sim_truth_t per cycle, agreeing with them.
-  const auto truth =
-      naowalk::lcm_io::DecodeChannel<naowalk::sim_truth_t>(log, naowalk::lcm_io::kTruthChannel);
   REQUIRE(truth.size() == states.size());
   double cop_frame_error = 0.0, zmp_cop_distance = 0.0, force_sum = 0.0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
@@ -203,7 +212,7 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(zmp_cop_distance < 0.002);
   // Exact encoders: forward kinematics of the measured angles (the DH model) puts the torso and
   // the swing sole where Bullet has them.
-  CHECK(FkDistanceFromTruth(states, stability, truth) < 1e-6);
+  CHECK(FkDistanceFromTruth(walk) < 1e-6);
   // From rest to rest the ground carries the robot's weight on average (V5 mass, 5.30535 kg).
   CHECK(force_sum / static_cast<double>(truth.size()) == Approx(5.30535 * 9.81).epsilon(0.02));
   // The whole-body CoM travels with the torso.
@@ -220,13 +229,10 @@ TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[
   const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --fsr-range 25"));
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
-  const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
-  const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
-      log, naowalk::lcm_io::kParamsChannel);
-  REQUIRE(params.size() == 1);
-  CHECK(params[0].fsr_range == 25.0);
-  CHECK(LargestFsrReading(naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(
-            log, naowalk::lcm_io::kStabilityChannel)) == 25.0);
+  const DecodedWalk walk = DecodeWalk(dir);
+  REQUIRE(walk.params.size() == 1);
+  CHECK(walk.params[0].fsr_range == 25.0);
+  CHECK(LargestFsrReading(walk.stability) == 25.0);
 }
 
 TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-iterations, --friction",
@@ -241,14 +247,10 @@ TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-it
     const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off " + flags));
     INFO(flags << ": " << run.err);
     REQUIRE(run.exit_code == 0);
-    const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
-    const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
-        log, naowalk::lcm_io::kParamsChannel);
-    const auto states =
-        naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, naowalk::lcm_io::kStateChannel);
-    REQUIRE(params.size() == 1);
-    REQUIRE_FALSE(states.empty());
-    return Walk{params[0], states.back(),
+    const DecodedWalk log = DecodeWalk(dir);
+    REQUIRE(log.params.size() == 1);
+    REQUIRE_FALSE(log.states.empty());
+    return Walk{log.params[0], log.states.back(),
                 JsonNumber(ReadText(dir.File("summary.json")), "distance_m")};
   };
   const Walk standard = walk("standard", "");
@@ -292,15 +294,10 @@ TEST_CASE("--encoders quantised: measured angles on the 0.1 degree grid, FK off 
     const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off --encoders " + flag));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
-    const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
-    using namespace naowalk::lcm_io;
-    const auto params = DecodeChannel<naowalk::walk_params_t>(log, kParamsChannel);
-    const auto states = DecodeChannel<naowalk::walk_state_t>(log, kStateChannel);
-    const auto stability = DecodeChannel<naowalk::stability_t>(log, kStabilityChannel);
-    const auto truth = DecodeChannel<naowalk::sim_truth_t>(log, kTruthChannel);
-    REQUIRE(params.size() == 1);
-    Walk w{params[0].encoders, 0, FkDistanceFromTruth(states, stability, truth)};
-    for (const auto& state : states) {
+    const DecodedWalk log = DecodeWalk(dir);
+    REQUIRE(log.params.size() == 1);
+    Walk w{log.params[0].encoders, 0, FkDistanceFromTruth(log)};
+    for (const auto& state : log.states) {
       for (const double q : state.q_measured) {
         w.off_grid += std::abs(q / kStep - std::round(q / kStep)) > 1e-6 ? 1 : 0;
       }
