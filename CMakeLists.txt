@@ -9,8 +9,13 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# Warnings are errors in project code (never in generated or third-party code).
-set(NAOWALK_WARNINGS -Wall -Wextra -Wpedantic -Werror)
+# Warnings in project code (never in generated or third-party code). tools/test, and so CI, make
+# them errors; a user's build with a newer compiler only prints them.
+option(NAOWALK_WERROR "Treat warnings in project code as errors" OFF)
+set(NAOWALK_WARNINGS -Wall -Wextra -Wpedantic)
+if(NAOWALK_WERROR)
+  list(APPEND NAOWALK_WARNINGS -Werror)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -23,14 +28,26 @@ target_include_directories(naowalk_catch_main PUBLIC ${CATCH2_INCLUDE_DIR} ${CMA
 add_library(naowalk_allocation_counter STATIC tests/allocation_counter.cpp)
 target_include_directories(naowalk_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR}/tests)
 
-# naowalk_module(NAME SOURCES... [DEPS targets...])
-# One library per module: src/<name>/*.cpp, headers in include/naowalk/<name>/.
+# The modules, lowest first (README.md, Architecture). A module may use only itself and the
+# modules it links; naowalk_module records them for the layering check.
+set(NAOWALK_MODULE_ORDER common lipm kinematics ik stability control model sim render lcm_io)
+
+# naowalk_module(NAME SOURCES... [PUBLIC deps...] [PRIVATE deps...])
+# One static library per module: src/<name>/*.cpp, public headers in include/naowalk/<name>/.
+# Its include path shows only its own headers (a folder build/module_include/<name>/naowalk/
+# holding one link to include/naowalk/<name>), so a file that includes a header of a module its
+# target does not link, directly or through a PUBLIC dependency, does not compile.
 function(naowalk_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(naowalk_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(naowalk_${name} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  set(view ${CMAKE_BINARY_DIR}/module_include/${name})
+  file(MAKE_DIRECTORY ${view}/naowalk)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/include/naowalk/${name} ${view}/naowalk/${name} SYMBOLIC)
+  target_include_directories(naowalk_${name} PUBLIC ${view})
   target_compile_options(naowalk_${name} PRIVATE ${NAOWALK_WARNINGS})
-  target_link_libraries(naowalk_${name} PUBLIC ${ARG_DEPS})
+  target_link_libraries(naowalk_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  set_property(GLOBAL PROPERTY NAOWALK_${name}_PUBLIC ${ARG_PUBLIC})
+  set_property(GLOBAL PROPERTY NAOWALK_${name}_PRIVATE ${ARG_PRIVATE})
 endfunction()
 
 # naowalk_module_test(NAME SOURCES... [DEPS targets...] [LABELS labels...])
@@ -45,18 +62,13 @@ function(naowalk_module_test name)
   set_tests_properties(test_${name} PROPERTIES LABELS "${name};${ARG_LABELS}")
 endfunction()
 
-# Modules in dependency order (DESIGN.md §1): each only links those listed before it.
-foreach(module common lipm kinematics ik stability lcm_io control sim render app)
-  if(EXISTS ${CMAKE_SOURCE_DIR}/src/${module}/CMakeLists.txt)
-    add_subdirectory(src/${module})
-  endif()
-  if(EXISTS ${CMAKE_SOURCE_DIR}/tests/${module}/CMakeLists.txt)
-    add_subdirectory(tests/${module})
-  endif()
+foreach(module ${NAOWALK_MODULE_ORDER} app)
+  add_subdirectory(src/${module})
+  add_subdirectory(tests/${module})
 endforeach()
-if(EXISTS ${CMAKE_SOURCE_DIR}/tests/tools/CMakeLists.txt)
-  add_subdirectory(tests/tools)  # pytest of the Python tools in tools/
-endif()
-if(EXISTS ${CMAKE_SOURCE_DIR}/tests/bench/CMakeLists.txt)
-  add_subdirectory(tests/bench)
-endif()
+add_subdirectory(tests/tools)    # pytest of the Python tools in tools/
+add_subdirectory(tests/project)  # checks of the project itself: self-contained, layered, formatted
+add_subdirectory(tests/bench)
+
+include(tests/project/layering.cmake)
+naowalk_check_layering()

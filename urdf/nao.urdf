@@ -3,14 +3,14 @@
   naowalk's NAO H25 V5 model, written by the naowalk project from published figures
   (no meshes and no text copied from other models).
 
-  Sources of the figures (collected in the project's NAO reference notes):
+  Sources of the figures (documented in urdf/README.md):
   - Link lengths: Aldebaran documentation "H25 Links" (V3.3+ values, identical for V4/V5/V6):
     NeckOffsetZ 126.5 mm, ShoulderOffsetY 98, ShoulderOffsetZ 100, UpperArmLength 105,
     ElbowOffsetY 15, LowerArmLength 55.95, HandOffsetX 57.75, HandOffsetZ 12.31, HipOffsetY 50,
     HipOffsetZ 85, ThighLength 100, TibiaLength 102.9, FootHeight 45.19.
   - Masses, centres of mass and inertia tensors (about the CoM, axes parallel to the link frame)
     of the 25 physical links, joint axes and position/velocity/effort limits: the V5 figures of
-    the ros-naoqi generated NAO V5.0 description (BSD-3-Clause), as tabulated in the reference.
+    the ros-naoqi generated NAO V5.0 description (BSD-3-Clause); urdf/README.md lists them.
     Sum of the 25 physical links: 5.30535 kg.
   - FSR positions: Aldebaran FSR documentation (x, y in the ankle frame).
   - Sole outline: B-Human robotDimensions (sole to front 114 mm, back 48, inner 38, outer 48).

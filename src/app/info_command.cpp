@@ -12,21 +12,21 @@
 #include "commands.hpp"
 #include "naowalk/common/nao_layout.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::app {
 
 namespace {
 
-const char* TypeName(const sim::UrdfJoint& joint) {
+const char* TypeName(const model::UrdfJoint& joint) {
   if (joint.mimic_of >= 0) return "mimic";
   switch (joint.type) {
-    case sim::UrdfJointType::kFixed:
+    case model::UrdfJointType::kFixed:
       return "fixed";
-    case sim::UrdfJointType::kRevolute:
+    case model::UrdfJointType::kRevolute:
       return "revolute";
-    case sim::UrdfJointType::kContinuous:
+    case model::UrdfJointType::kContinuous:
       return "continuous";
   }
   return "?";
@@ -41,7 +41,7 @@ struct DhComparison {
   int poses = 0;
 };
 
-DhComparison CompareWithDh(const sim::UrdfModel& model, int poses) {
+DhComparison CompareWithDh(const model::UrdfModel& model, int poses) {
   DhComparison out;
   out.poses = poses;
   std::array<int, kLegJointCount> joint{};
@@ -62,7 +62,7 @@ DhComparison CompareWithDh(const sim::UrdfModel& model, int poses) {
     for (int i = 0; i < kLegJointCount; ++i) {
       q[static_cast<size_t>(joint[static_cast<size_t>(i)])] = q_legs[i];
     }
-    sim::LinkPoses(model, Iso3::Identity(), q, X_T);
+    model::LinkPoses(model, Iso3::Identity(), q, X_T);
     for (Foot foot : {Foot::kLeft, Foot::kRight}) {
       const kinematics::LegVector q_leg = q_legs.segment<kJointsPerLeg>(LegOffset(foot));
       const Iso3 X_dh = kinematics::LegSolePose(foot, q_leg);
@@ -76,7 +76,7 @@ DhComparison CompareWithDh(const sim::UrdfModel& model, int poses) {
 }
 
 void PrintInfo(const std::string& urdf_path) {
-  const sim::UrdfModel model = sim::LoadUrdfModel(urdf_path);
+  const model::UrdfModel model = model::LoadUrdfModel(urdf_path);
   constexpr double kDeg = 180.0 / std::numbers::pi;
   int movable = 0;
   for (const auto& joint : model.joints) movable += joint.IsMovable() ? 1 : 0;
@@ -85,7 +85,7 @@ void PrintInfo(const std::string& urdf_path) {
               model.joints.size(), movable, model.DegreesOfFreedom());
   std::printf("total mass %.6f kg\n", model.TotalMass());
   const std::vector<double> zero(model.joints.size(), 0.0);
-  const Vec3 com = sim::CenterOfMass(model, sim::LinkPoses(model, Iso3::Identity(), zero));
+  const Vec3 com = model::CenterOfMass(model, model::LinkPoses(model, Iso3::Identity(), zero));
   std::printf("CoM at the zero pose, in the %s frame: (%.5f, %.5f, %.5f) m\n",
               model.links[0].name.c_str(), com.x(), com.y(), com.z());
   const DhComparison dh = CompareWithDh(model, 1000);

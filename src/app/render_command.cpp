@@ -22,9 +22,9 @@
 #include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/render/camera.hpp"
 #include "naowalk/render/walk_video.hpp"
-#include "naowalk/sim/standing_pose.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/standing_pose.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_model.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
@@ -100,11 +100,11 @@ lipm::WalkPlan PlanOf(const naowalk::walk_params_t& p, const std::string& log) {
 }
 
 // The model named by --urdf, else by the log's walk parameters, else the project's NAO.
-sim::UrdfModel LoadModel(const std::string& flag, const std::string& logged) {
-  if (!flag.empty()) return sim::LoadUrdfModel(flag);
+model::UrdfModel LoadModel(const std::string& flag, const std::string& logged) {
+  if (!flag.empty()) return model::LoadUrdfModel(flag);
   const std::string path = logged.empty() ? std::string(kDefaultUrdf) : logged;
   try {
-    return sim::LoadUrdfModel(path);
+    return model::LoadUrdfModel(path);
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (the log's robot model; choose one with --urdf)");
   }
@@ -114,12 +114,12 @@ sim::UrdfModel LoadModel(const std::string& flag, const std::string& logged) {
 // the neutral pose, world link poses by forward kinematics from the torso pose.
 class LoggedRobot {
  public:
-  explicit LoggedRobot(const sim::UrdfModel& model)
+  explicit LoggedRobot(const model::UrdfModel& model)
       : model_(model),
         q_(model.joints.size(), 0.0),
         torso_(model.LinkIndex("torso")),
         soles_{model.LinkIndex("l_sole"), model.LinkIndex("r_sole")} {
-    for (const auto& [name, angle] : sim::kNeutralUpperBody) {
+    for (const auto& [name, angle] : model::kNeutralUpperBody) {
       const int j = model.FindJoint(name);
       if (j >= 0) q_[static_cast<std::size_t>(j)] = angle;
     }
@@ -139,7 +139,7 @@ class LoggedRobot {
       RequireFinite("walk_state_t q_measured", state.q_measured[i]);
       q_[static_cast<std::size_t>(joint_index_[i])] = state.q_measured[i];
     }
-    sim::LinkPoses(model_, Iso3::Identity(), q_, X_W_links);
+    model::LinkPoses(model_, Iso3::Identity(), q_, X_W_links);
     // Poses relative to the root so far; the root is then placed so the torso is at X_W_torso.
     const Iso3 X_W_root = TorsoPose(state) * X_W_links[static_cast<std::size_t>(torso_)].inverse();
     for (Iso3& X : X_W_links) X = X_W_root * X;
@@ -164,7 +164,7 @@ class LoggedRobot {
     return X_W_torso;
   }
 
-  const sim::UrdfModel& model_;
+  const model::UrdfModel& model_;
   std::vector<double> q_;  // rad, one per model joint
   int torso_;
   std::array<int, 2> soles_;
@@ -213,7 +213,7 @@ void RunRender(const RenderCommandOptions& options) {
   }
   const WalkLog walk = ReadWalkLog(options.log);
   const lipm::WalkPlan plan = PlanOf(walk.params, options.log);
-  const sim::UrdfModel model = LoadModel(options.urdf, walk.params.urdf);
+  const model::UrdfModel model = LoadModel(options.urdf, walk.params.urdf);
   LoggedRobot robot(model);
 
   const double period = std::isfinite(walk.params.control_period) && walk.params.control_period > 0.0

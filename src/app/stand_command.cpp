@@ -13,7 +13,7 @@
 #include "naowalk/common/error.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/nao_sim.hpp"
-#include "naowalk/sim/standing_pose.hpp"
+#include "naowalk/model/standing_pose.hpp"
 #include "physics_options.hpp"
 
 namespace naowalk::app {
@@ -49,7 +49,7 @@ StandSummary RunStand(const StandSettings& settings) {
   const sim::SimOptions& options = settings.sim;
   RequireInput(settings.duration > kSettleTime, "--duration", "> 0.1 s", settings.duration);
   sim::NaoSim robot(options);
-  robot.PlaceStanding(sim::StandingLegAngles(robot.Model(), kStandingHeight));
+  robot.PlaceStanding(model::StandingLegAngles(robot.Model(), kStandingHeight));
   const Vec3 p_W_torso_start = robot.Truth().X_W_torso.translation();
   StandSummary s;
   s.weight_n = robot.Model().TotalMass() * options.gravity;

@@ -16,7 +16,7 @@
 #include "naowalk/lcm_io/lcm_publisher.hpp"
 #include "naowalk/lcm_io/log_file_publisher.hpp"
 #include "naowalk/lcm_io/publisher.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 #include "video_options.hpp"
 #include "naowalk/stability/sole_support.hpp"
 
@@ -81,7 +81,7 @@ class VideoTap {
              const CycleTruth& truth, const lipm::WalkPlan& plan) {
     if (!video_ || video_->FramesDue(robot.TimeS()) == 0) return;
     const sim::GroundTruth& now = robot.Truth();
-    sim::LinkPoses(robot.Model(), now.X_W_torso, robot.JointAngles(), links_);
+    model::LinkPoses(robot.Model(), now.X_W_torso, robot.JointAngles(), links_);
     render::WalkFrame frame;
     frame.t = robot.TimeS();
     frame.step = record.sample.step;

@@ -1,5 +1,5 @@
 #pragma once
-// One simulated walk (issue 6): the NAO stands in pose B, the 50 Hz controller walks the plan,
+// One simulated walk: the NAO stands in pose B, the 50 Hz controller walks the plan,
 // every cycle goes out over LCM (log file, and live when asked) and optionally into a video;
 // the walk ends after the plan (then holds pose B), at a fall, or at SIGINT.
 

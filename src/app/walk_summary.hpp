@@ -1,5 +1,5 @@
 #pragma once
-// The end-of-walk summary (issue 6): printed on stdout and written as <out>/summary.json.
+// The end-of-walk summary: printed on stdout and written as <out>/summary.json.
 
 #include <string>
 #include <vector>

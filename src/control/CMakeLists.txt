@@ -1,5 +1,4 @@
 naowalk_module(control
   SOURCES controller_options.cpp pose_targets.cpp pose_tolerance.cpp plan_check.cpp sole_clearance.cpp
-          walk_controller.cpp
-          walk_statistics.cpp
-  DEPS naowalk_lipm naowalk_kinematics naowalk_ik naowalk_stability)
+          walk_controller.cpp walk_statistics.cpp
+  PUBLIC naowalk_common naowalk_lipm naowalk_kinematics naowalk_ik naowalk_stability)

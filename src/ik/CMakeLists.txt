@@ -1,3 +1,3 @@
 naowalk_module(ik
   SOURCES ik_method.cpp foot_to_foot_ik.cpp leg_ik.cpp
-  DEPS naowalk_kinematics)
+  PUBLIC naowalk_common naowalk_kinematics)

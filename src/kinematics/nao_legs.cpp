@@ -102,7 +102,7 @@ FootToFootPoses FootToFootFk(Foot support, const LegAngles& q) {
 const JointLimits& LegJointLimits() {
   static const JointLimits limits = [] {
     JointLimits l;
-    // REFERENCE §3.1, ros-naoqi V5 URDF, LegAngles order.
+    // ros-naoqi V5 URDF (urdf/README.md), LegAngles order.
     l.lower << -1.14529, -0.379435, -1.53589, -0.0923279, -1.18944, -0.397761,  //
         -1.14529, -0.79046, -1.53589, -0.0923279, -1.1863, -0.768992;
     l.upper << 0.740718, 0.79046, 0.48398, 2.11255, 0.922581, 0.768992,  //

@@ -77,4 +77,4 @@ naowalk_module(lcm_io
     log_file_publisher.cpp
     log_reader.cpp
     memory_publisher.cpp
-  DEPS naowalk_common naowalk_lcmtypes)
+  PUBLIC naowalk_common naowalk_lcmtypes)

@@ -1,3 +1,3 @@
 naowalk_module(lipm
   SOURCES walk_params.cpp torso_motion.cpp foot_motion.cpp walk_plan.cpp plan_csv.cpp
-  DEPS naowalk_common)
+  PUBLIC naowalk_common)

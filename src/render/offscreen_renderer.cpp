@@ -4,6 +4,7 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -15,10 +16,10 @@
 
 #include "naowalk/common/error.hpp"
 #include "naowalk/render/bitmap_font.hpp"
-#include "naowalk/render/mesh_loader.hpp"
+#include "naowalk/model/mesh_loader.hpp"
 #include "naowalk/render/render_error.hpp"
 #include "naowalk/render/scene_validation.hpp"
-#include "naowalk/render/triangle_mesh.hpp"
+#include "naowalk/render/primitive_meshes.hpp"
 
 namespace naowalk::render {
 
@@ -48,14 +49,16 @@ void SetColour(const Rgba& colour) {
 }
 
 // Compiles mesh into a new display list and returns its name.
-GLuint CompileDisplayList(const TriangleMesh& mesh) {
+GLuint CompileDisplayList(const model::TriangleMesh& mesh) {
   const GLuint list = glGenLists(1);
   NAOWALK_INVARIANT(list != 0, "OpenGL ran out of display lists");
   glNewList(list, GL_COMPILE);
   glBegin(GL_TRIANGLES);
-  for (const std::uint32_t index : mesh.indices) {
-    glNormal3fv(mesh.normals[index].data());
-    glVertex3fv(mesh.positions[index].data());
+  for (const std::array<int, 3>& triangle : mesh.triangles) {
+    for (const int index : triangle) {
+      glNormal3dv(mesh.normals[static_cast<std::size_t>(index)].data());
+      glVertex3dv(mesh.vertices[static_cast<std::size_t>(index)].data());
+    }
   }
   glEnd();
   glEndList();
@@ -252,7 +255,7 @@ struct OffscreenRenderer::Impl {
   GLuint MeshList(const std::string& path) {
     const auto found = mesh_lists.find(path);
     if (found != mesh_lists.end()) return found->second;
-    const GLuint list = CompileDisplayList(LoadMeshFile(path));
+    const GLuint list = CompileDisplayList(model::LoadMesh(path));
     mesh_lists.emplace(path, list);
     return list;
   }

@@ -9,15 +9,15 @@ namespace naowalk::render {
 
 namespace {
 
-Geometry ToGeometry(const sim::UrdfGeometry& geometry) {
+Geometry ToGeometry(const model::UrdfGeometry& geometry) {
   switch (geometry.type) {
-    case sim::UrdfGeometry::Type::kBox:
+    case model::UrdfGeometry::Type::kBox:
       return Box{0.5 * geometry.box_size};
-    case sim::UrdfGeometry::Type::kCylinder:
+    case model::UrdfGeometry::Type::kCylinder:
       return Cylinder{geometry.radius, geometry.length};
-    case sim::UrdfGeometry::Type::kSphere:
+    case model::UrdfGeometry::Type::kSphere:
       return Sphere{geometry.radius};
-    case sim::UrdfGeometry::Type::kMesh:
+    case model::UrdfGeometry::Type::kMesh:
       return MeshFile{geometry.mesh_path, geometry.mesh_scale};
   }
   NAOWALK_INVARIANT(false, "unknown URDF geometry type");
@@ -25,7 +25,7 @@ Geometry ToGeometry(const sim::UrdfGeometry& geometry) {
 
 }  // namespace
 
-Shape VisualShape(const sim::UrdfVisual& visual, const Iso3& X_W_link) {
+Shape VisualShape(const model::UrdfVisual& visual, const Iso3& X_W_link) {
   Shape shape;
   shape.geometry = ToGeometry(visual.geometry);
   shape.X_WS = X_W_link * visual.X_link_geometry;
@@ -34,21 +34,21 @@ Shape VisualShape(const sim::UrdfVisual& visual, const Iso3& X_W_link) {
   return shape;
 }
 
-void AddRobotShapes(const sim::UrdfModel& model, std::span<const Iso3> X_W_links,
+void AddRobotShapes(const model::UrdfModel& model, std::span<const Iso3> X_W_links,
                     std::vector<Shape>& shapes) {
   RequireInput(X_W_links.size() == model.links.size(), "robot link pose count",
                "the model's link count " + std::to_string(model.links.size()),
                static_cast<double>(X_W_links.size()));
   for (std::size_t i = 0; i < model.links.size(); ++i) {
-    for (const sim::UrdfVisual& visual : model.links[i].visuals) {
+    for (const model::UrdfVisual& visual : model.links[i].visuals) {
       shapes.push_back(VisualShape(visual, X_W_links[i]));
     }
   }
 }
 
-int VisualCount(const sim::UrdfModel& model) {
+int VisualCount(const model::UrdfModel& model) {
   int count = 0;
-  for (const sim::UrdfLink& link : model.links) count += static_cast<int>(link.visuals.size());
+  for (const model::UrdfLink& link : model.links) count += static_cast<int>(link.visuals.size());
   return count;
 }
 

@@ -55,7 +55,7 @@ int WalkVideo::FramesDue(double t) const {
   return std::max(0, total - frames_written_);
 }
 
-void WalkVideo::AddFrame(const sim::UrdfModel& model, std::span<const Iso3> X_W_links,
+void WalkVideo::AddFrame(const model::UrdfModel& model, std::span<const Iso3> X_W_links,
                          const WalkFrame& frame) {
   if (closed_) throw InputError("the walk video is already closed");
   RequireFinite("walk frame time", frame.t);

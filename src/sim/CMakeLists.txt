@@ -1,16 +1,24 @@
 # Bullet in double precision: the Debian package's float64 configuration names its libraries
 # *-float64 and needs BT_USE_DOUBLE_PRECISION in every file that includes Bullet.
 find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
-find_package(urdfdom REQUIRED)
-find_package(assimp REQUIRED)
+# The fast constraint solver (robot_constraint_solver.hpp) reads and writes internals of Bullet's
+# btMultiBody and btMultiBodyConstraint that are not part of its stable API, checked against this
+# release by tests/sim/robot_constraint_solver_test.cpp. Another release may build and still be
+# wrong: verify it with that test, then change the version here.
+set(NAOWALK_BULLET_VERIFIED 3.24)
+if(NOT BULLET_VERSION_STRING VERSION_EQUAL NAOWALK_BULLET_VERIFIED)
+  message(FATAL_ERROR
+    "naowalk's constraint solver is verified against Bullet ${NAOWALK_BULLET_VERIFIED} "
+    "(Debian 12's libbullet-dev), but Bullet ${BULLET_VERSION_STRING} was found: install "
+    "libbullet-dev ${NAOWALK_BULLET_VERIFIED}, or verify the solver against the new release "
+    "(src/sim/CMakeLists.txt)")
+endif()
 
 naowalk_module(sim
-  SOURCES urdf_model.cpp urdf_kinematics.cpp mesh_loader.cpp bullet_world.cpp multibody_constraints.cpp
-          multibody_mass_matrix.cpp robot_constraint_solver.cpp joint_servo.cpp
-          fsr_model.cpp ground_truth.cpp standing_pose.cpp nao_sim.cpp
-  DEPS naowalk_common Eigen3::Eigen)
-target_include_directories(naowalk_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}
-                           ${urdfdom_INCLUDE_DIRS})
+  SOURCES bullet_world.cpp multibody_constraints.cpp multibody_mass_matrix.cpp
+          robot_constraint_solver.cpp joint_servo.cpp fsr_model.cpp ground_truth.cpp nao_sim.cpp
+  PUBLIC naowalk_common naowalk_model
+  PRIVATE ${BULLET_LIBRARIES})
+target_include_directories(naowalk_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_compile_definitions(naowalk_sim PRIVATE BT_USE_DOUBLE_PRECISION)
 target_link_directories(naowalk_sim PUBLIC ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS})
-target_link_libraries(naowalk_sim PRIVATE ${BULLET_LIBRARIES} ${urdfdom_LIBRARIES} assimp::assimp)

@@ -12,8 +12,8 @@
 #include <cmath>
 
 #include "naowalk/common/error.hpp"
-#include "naowalk/sim/mesh_loader.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/model/mesh_loader.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 #include "bullet_conversions.hpp"
 #include "multibody_constraints.hpp"
 #include "multibody_poses.hpp"
@@ -53,7 +53,7 @@ struct Body {
 }  // namespace
 
 struct BulletWorld::Impl {
-  UrdfModel model;
+  model::UrdfModel model;
   WorldOptions options;
 
   btDefaultCollisionConfiguration collision_config;
@@ -83,7 +83,7 @@ struct BulletWorld::Impl {
   std::vector<btVector3> scratch_vel;
   std::vector<btQuaternion> scratch_world_to_local;
 
-  Impl(const UrdfModel& m, const WorldOptions& o) : model(m), options(o) {}
+  Impl(const model::UrdfModel& m, const WorldOptions& o) : model(m), options(o) {}
   ~Impl() {
     for (auto& constraint : constraints) world.removeMultiBodyConstraint(constraint.get());
     if (body) world.removeMultiBody(body.get());
@@ -95,7 +95,7 @@ struct BulletWorld::Impl {
 
   void GroupBodies();
   std::vector<int> LimbGroups() const;
-  btCollisionShape* MakeShape(const UrdfGeometry& geometry);
+  btCollisionShape* MakeShape(const model::UrdfGeometry& geometry);
   void BuildMultiBody();
   void UpdateBodyPoses();
   void CollectContacts();
@@ -114,7 +114,7 @@ void BulletWorld::Impl::GroupBodies() {
       bodies.push_back(b);
       body_of_link[l] = static_cast<int>(bodies.size()) - 1;
     } else {
-      const UrdfJoint& joint = model.joints[static_cast<size_t>(parent_joint)];
+      const model::UrdfJoint& joint = model.joints[static_cast<size_t>(parent_joint)];
       const size_t parent = static_cast<size_t>(joint.parent_link);
       body_of_link[l] = body_of_link[parent];
       X_anchor_link[l] = X_anchor_link[parent] * joint.X_parent_joint;
@@ -123,14 +123,14 @@ void BulletWorld::Impl::GroupBodies() {
   // Lumped mass properties in each anchor frame, then principal axes.
   for (size_t l = 0; l < link_count; ++l) {
     Body& b = bodies[static_cast<size_t>(body_of_link[l])];
-    const UrdfInertial& inertial = model.links[l].inertial;
+    const model::UrdfInertial& inertial = model.links[l].inertial;
     b.mass += inertial.mass;
     b.p_anchor_com += inertial.mass * (X_anchor_link[l] * inertial.p_link_com);
   }
   for (Body& b : bodies) b.p_anchor_com /= b.mass;
   for (size_t l = 0; l < link_count; ++l) {
     Body& b = bodies[static_cast<size_t>(body_of_link[l])];
-    const UrdfInertial& inertial = model.links[l].inertial;
+    const model::UrdfInertial& inertial = model.links[l].inertial;
     const Mat3 R = X_anchor_link[l].linear();
     const Vec3 d = X_anchor_link[l] * inertial.p_link_com - b.p_anchor_com;
     b.I_anchor += R * inertial.I_com * R.transpose() +
@@ -151,21 +151,21 @@ void BulletWorld::Impl::GroupBodies() {
   }
 }
 
-btCollisionShape* BulletWorld::Impl::MakeShape(const UrdfGeometry& geometry) {
+btCollisionShape* BulletWorld::Impl::MakeShape(const model::UrdfGeometry& geometry) {
   std::unique_ptr<btCollisionShape> shape;
   switch (geometry.type) {
-    case UrdfGeometry::Type::kBox:
+    case model::UrdfGeometry::Type::kBox:
       shape = std::make_unique<btBoxShape>(ToBt(Vec3(0.5 * geometry.box_size)));
       break;
-    case UrdfGeometry::Type::kCylinder:
+    case model::UrdfGeometry::Type::kCylinder:
       shape = std::make_unique<btCylinderShapeZ>(
           btVector3(geometry.radius, geometry.radius, 0.5 * geometry.length));
       break;
-    case UrdfGeometry::Type::kSphere:
+    case model::UrdfGeometry::Type::kSphere:
       shape = std::make_unique<btSphereShape>(geometry.radius);
       break;
-    case UrdfGeometry::Type::kMesh: {
-      const TriangleMesh mesh = LoadMesh(geometry.mesh_path, geometry.mesh_scale);
+    case model::UrdfGeometry::Type::kMesh: {
+      const model::TriangleMesh mesh = model::LoadMesh(geometry.mesh_path, geometry.mesh_scale);
       auto hull = std::make_unique<btConvexHullShape>();
       for (const Vec3& p : mesh.vertices) hull->addPoint(ToBt(p), false);
       hull->recalcLocalAabb();
@@ -188,7 +188,7 @@ void BulletWorld::Impl::BuildMultiBody() {
   bullet_link_of_joint.assign(model.joints.size(), -2);
   for (size_t bi = 1; bi < bodies.size(); ++bi) {
     const Body& b = bodies[bi];
-    const UrdfJoint& joint = model.joints[static_cast<size_t>(b.parent_joint)];
+    const model::UrdfJoint& joint = model.joints[static_cast<size_t>(b.parent_joint)];
     const int parent_body = body_of_link[static_cast<size_t>(joint.parent_link)];
     const Iso3 X_Bp_J = X_B_link[static_cast<size_t>(joint.parent_link)] * joint.X_parent_joint;
     const Iso3& X_J_Bc = b.X_anchor_B;  // the anchor's frame is the joint frame at q = 0
@@ -216,7 +216,7 @@ void BulletWorld::Impl::BuildMultiBody() {
     std::unique_ptr<btCompoundShape> compound;
     for (size_t l = 0; l < model.links.size(); ++l) {
       if (body_of_link[l] != static_cast<int>(bi)) continue;
-      for (const UrdfCollision& collision : model.links[l].collisions) {
+      for (const model::UrdfCollision& collision : model.links[l].collisions) {
         if (!compound) compound = std::make_unique<btCompoundShape>();
         compound->addChildShape(ToBt(Iso3(X_B_link[l] * collision.X_link_geometry)),
                                 MakeShape(collision.geometry));
@@ -242,10 +242,10 @@ void BulletWorld::Impl::BuildMultiBody() {
   // Limits, motors and mimic couplings.
   motors.assign(model.joints.size(), nullptr);
   for (size_t j = 0; j < model.joints.size(); ++j) {
-    const UrdfJoint& joint = model.joints[j];
+    const model::UrdfJoint& joint = model.joints[j];
     if (!joint.IsMovable()) continue;
     const int link = bullet_link_of_joint[j];
-    if (joint.type == UrdfJointType::kRevolute) {
+    if (joint.type == model::UrdfJointType::kRevolute) {
       constraints.push_back(std::make_unique<ActiveLimitConstraint>(
           body.get(), link, joint.lower, joint.upper, kHardConstraintImpulse));
     }
@@ -281,7 +281,7 @@ std::vector<int> BulletWorld::Impl::LimbGroups() const {
   int limbs = 0;
   for (const std::string& name : options.self_collision_links) {
     const auto link = std::find_if(model.links.begin(), model.links.end(),
-                                   [&](const UrdfLink& l) { return l.name == name; });
+                                   [&](const model::UrdfLink& l) { return l.name == name; });
     if (link == model.links.end()) {
       throw InputError("self-collision link '" + name + "' is not a link of the model");
     }
@@ -291,7 +291,7 @@ std::vector<int> BulletWorld::Impl::LimbGroups() const {
   }
   // Parents come before their children: a limb's bodies take its bit.
   for (size_t bi = 1; bi < bodies.size(); ++bi) {
-    const UrdfJoint& joint = model.joints[static_cast<size_t>(bodies[bi].parent_joint)];
+    const model::UrdfJoint& joint = model.joints[static_cast<size_t>(bodies[bi].parent_joint)];
     const size_t parent = static_cast<size_t>(body_of_link[static_cast<size_t>(joint.parent_link)]);
     if (group[bi] == kRobotGroup) group[bi] = group[parent];
   }
@@ -341,7 +341,7 @@ void BulletWorld::Impl::CollectContacts() {
   }
 }
 
-BulletWorld::BulletWorld(const UrdfModel& model, const WorldOptions& options)
+BulletWorld::BulletWorld(const model::UrdfModel& model, const WorldOptions& options)
     : impl_(std::make_unique<Impl>(model, options)) {
   RequireInput(options.dt > 0.0 && options.dt <= 0.01, "dt", "in (0, 0.01] s", options.dt);
   RequireInput(options.solver_iterations >= 1, "solver_iterations", ">= 1",
@@ -387,13 +387,13 @@ BulletWorld::BulletWorld(const UrdfModel& model, const WorldOptions& options)
 
 BulletWorld::~BulletWorld() = default;
 
-const UrdfModel& BulletWorld::Model() const { return impl_->model; }
+const model::UrdfModel& BulletWorld::Model() const { return impl_->model; }
 const WorldOptions& BulletWorld::Options() const { return impl_->options; }
 int BulletWorld::BodyCount() const { return impl_->body->getNumLinks(); }
 
 void BulletWorld::SetState(const Iso3& X_W_root, std::span<const double> q_joints) {
   Impl& w = *impl_;
-  const std::vector<double> q = ResolveMimics(w.model, q_joints);
+  const std::vector<double> q = model::ResolveMimics(w.model, q_joints);
   const Iso3 X_W_B0 = X_W_root * w.bodies[0].X_anchor_B;
   w.body->setBaseWorldTransform(ToBt(X_W_B0));
   w.body->setBaseVel(btVector3(0, 0, 0));

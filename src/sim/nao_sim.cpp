@@ -5,8 +5,8 @@
 #include <utility>
 
 #include "naowalk/common/error.hpp"
-#include "naowalk/sim/standing_pose.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/model/standing_pose.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 
 namespace naowalk::sim {
 
@@ -18,7 +18,7 @@ constexpr double kFallenTilt = std::numbers::pi / 4.0;
 
 // The first link up from `link` whose parent joint moves: the rigid body's anchor, the link
 // that contact points report.
-int BodyAnchor(const UrdfModel& model, int link) {
+int BodyAnchor(const model::UrdfModel& model, int link) {
   while (true) {
     const int joint = model.links[static_cast<size_t>(link)].parent_joint;
     if (joint < 0 || model.joints[static_cast<size_t>(joint)].IsMovable()) return link;
@@ -26,7 +26,7 @@ int BodyAnchor(const UrdfModel& model, int link) {
   }
 }
 
-WorldOptions ToWorldOptions(const SimOptions& o, const UrdfModel& model) {
+WorldOptions ToWorldOptions(const SimOptions& o, const model::UrdfModel& model) {
   WorldOptions w;
   w.dt = o.dt;
   w.solver_iterations = o.solver_iterations;
@@ -39,7 +39,7 @@ WorldOptions ToWorldOptions(const SimOptions& o, const UrdfModel& model) {
   if (o.self_collision) {
     // The legs, each from the link below its HipYawPitch joint.
     for (const std::string_view hip : {kLegJointNames[0], kLegJointNames[kLegJointCount / 2]}) {
-      const UrdfJoint& joint = model.joints[static_cast<size_t>(model.JointIndex(hip))];
+      const model::UrdfJoint& joint = model.joints[static_cast<size_t>(model.JointIndex(hip))];
       w.self_collision_links.push_back(model.links[static_cast<size_t>(joint.child_link)].name);
     }
   }
@@ -50,7 +50,7 @@ WorldOptions ToWorldOptions(const SimOptions& o, const UrdfModel& model) {
 
 struct NaoSim::Impl {
   BulletWorld world;
-  const UrdfModel& model;
+  const model::UrdfModel& model;
   FsrModel fsr;
   std::vector<int> servo_of_joint;     // model joint -> index into servos (master's for a mimic)
   std::vector<int> servo_joint;        // servo -> model joint
@@ -66,7 +66,7 @@ struct NaoSim::Impl {
   MomentumState previous_momentum;
   Vec3 previous_v_W_imu = Vec3::Zero();
 
-  Impl(const UrdfModel& loaded, const SimOptions& options)
+  Impl(const model::UrdfModel& loaded, const SimOptions& options)
       : world(loaded, ToWorldOptions(options, loaded)), model(world.Model()),
         fsr(options.fsr_noise, options.fsr_range_max, options.seed) {}
 
@@ -138,17 +138,17 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
                options.servo_damping_time);
   RequireInput(options.leg_target_spread_s >= 0.0, "leg_target_spread_s", ">= 0 s",
                options.leg_target_spread_s);
-  const UrdfModel loaded = LoadUrdfModel(options.urdf_path);
+  const model::UrdfModel loaded = model::LoadUrdfModel(options.urdf_path);
   impl_ = std::make_unique<Impl>(loaded, options);
   Impl& s = *impl_;
-  const UrdfModel& model = s.model;
+  const model::UrdfModel& model = s.model;
   s.servo_of_joint.assign(model.joints.size(), -1);
   for (size_t j = 0; j < model.joints.size(); ++j) {
-    const UrdfJoint& joint = model.joints[j];
+    const model::UrdfJoint& joint = model.joints[j];
     if (!joint.IsIndependent()) continue;
     ServoLimits limits;
-    limits.lower = joint.type == UrdfJointType::kRevolute ? joint.lower : -1e9;
-    limits.upper = joint.type == UrdfJointType::kRevolute ? joint.upper : 1e9;
+    limits.lower = joint.type == model::UrdfJointType::kRevolute ? joint.lower : -1e9;
+    limits.upper = joint.type == model::UrdfJointType::kRevolute ? joint.upper : 1e9;
     limits.max_velocity = joint.max_velocity;
     limits.max_effort = joint.max_effort;
     if (!(limits.max_velocity > 0.0 && limits.max_effort > 0.0)) {
@@ -185,11 +185,11 @@ NaoSim& NaoSim::operator=(NaoSim&&) noexcept = default;
 
 void NaoSim::PlaceStanding(const LegAngles& q_legs) {
   Impl& s = *impl_;
-  const UrdfModel& model = s.model;
+  const model::UrdfModel& model = s.model;
   RequireInput(std::abs(q_legs[kHipYawPitch] - q_legs[kJointsPerLeg + kHipYawPitch]) <= 1e-9,
                "RHipYawPitch angle", "equal to LHipYawPitch", q_legs[kJointsPerLeg + kHipYawPitch]);
   std::vector<double> q(model.joints.size(), 0.0);
-  for (const auto& [name, angle] : kNeutralUpperBody) {
+  for (const auto& [name, angle] : model::kNeutralUpperBody) {
     const int j = model.FindJoint(name);
     if (j >= 0) q[static_cast<size_t>(j)] = angle;
   }
@@ -199,7 +199,7 @@ void NaoSim::PlaceStanding(const LegAngles& q_legs) {
   // Soles relative to the torso, then the torso rotated so the left sole is level and aligned
   // with the world axes, shifted so the lower sole touches z = 0 and the soles' midpoint is
   // above the origin.
-  const std::vector<Iso3> X_T_links = sim::LinkPoses(model, Iso3::Identity(), q);
+  const std::vector<Iso3> X_T_links = model::LinkPoses(model, Iso3::Identity(), q);
   const Iso3& X_T_lsole = X_T_links[static_cast<size_t>(s.sole_link[0])];
   const Iso3& X_T_rsole = X_T_links[static_cast<size_t>(s.sole_link[1])];
   Iso3 X_W_torso = Iso3::Identity();
@@ -344,7 +344,7 @@ std::vector<LinkPose> NaoSim::LinkPoses() const {
   return out;
 }
 
-const UrdfModel& NaoSim::Model() const { return impl_->model; }
+const model::UrdfModel& NaoSim::Model() const { return impl_->model; }
 const BulletWorld& NaoSim::World() const { return impl_->world; }
 
 }  // namespace naowalk::sim

@@ -87,14 +87,14 @@ naowalk::walk_params_t Params() {
   return p;
 }
 
-naowalk::walk_state_t State(const naowalk::sim::UrdfModel& model, int i) {
+naowalk::walk_state_t State(const naowalk::model::UrdfModel& model, int i) {
   naowalk::walk_state_t s{};
   s.utime = i * kCycleUs;
   s.step = 0;
   s.phase = naowalk::walk_state_t::PHASE_SINGLE_SUPPORT;
   s.support_foot = naowalk::walk_state_t::FOOT_LEFT;
   s.num_joints = naowalk::kLegJointCount;
-  const naowalk::LegAngles legs = naowalk::sim::StandingLegAngles(model, kTorsoHeight);
+  const naowalk::LegAngles legs = naowalk::model::StandingLegAngles(model, kTorsoHeight);
   for (int j = 0; j < naowalk::kLegJointCount; ++j) {
     s.joint_names.emplace_back(naowalk::kLegJointNames[static_cast<std::size_t>(j)]);
     s.q_reference.push_back(legs[j]);
@@ -129,7 +129,7 @@ naowalk::stability_t Stability(int i) {
 
 // Writes a log of `cycles` controller cycles (params first, then state and stability per cycle).
 void WriteLog(const std::string& path, int cycles, bool with_params = true) {
-  const naowalk::sim::UrdfModel model = naowalk::testing::LoadNao();
+  const naowalk::model::UrdfModel model = naowalk::testing::LoadNao();
   naowalk::lcm_io::LogFilePublisher log(path);
   if (with_params) naowalk::lcm_io::Publish(log, naowalk::lcm_io::kParamsChannel, Params());
   for (int i = 0; i < cycles; ++i) {
@@ -185,7 +185,7 @@ TEST_CASE("naowalk render draws the logged CoP where the logged pose puts the su
   REQUIRE(run.exit_code == 0);
   REQUIRE(CountFiles(frames) == 8);  // 0.3 s at 25 fps: 7.5 -> 8 frames
 
-  const naowalk::sim::UrdfModel model = naowalk::testing::LoadNao();
+  const naowalk::model::UrdfModel model = naowalk::testing::LoadNao();
   const std::vector<double> q = naowalk::testing::StandingJoints(model, kTorsoHeight);
   naowalk::render::RenderOptions options;  // the command's defaults: 640 x 480, fov 45
   naowalk::render::CameraRig rig;
@@ -193,7 +193,7 @@ TEST_CASE("naowalk render draws the logged CoP where the logged pose puts the su
   for (const int k : {0, 5}) {
     CAPTURE(k);
     const int i = k * 2;  // frame k at k / 25 s shows cycle 2 k
-    const std::vector<Iso3> X_W_links = naowalk::sim::LinkPoses(model, TorsoPose(i), q);
+    const std::vector<Iso3> X_W_links = naowalk::model::LinkPoses(model, TorsoPose(i), q);
     const Iso3& X_W_lsole = X_W_links[static_cast<std::size_t>(model.LinkIndex("l_sole"))];
     Vec3 cop_W = X_W_lsole * Vec3(kCop_S.x(), kCop_S.y(), 0.0);
     cop_W.z() = 0.0;

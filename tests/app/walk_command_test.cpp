@@ -1,5 +1,5 @@
 // End-to-end checks of `naowalk walk` (the built executable, NAOWALK_EXE): the simulated walk,
-// its LCM log, its summary, its determinism and its errors (issue 6). Tag [walk].
+// its LCM log, its summary, its determinism and its errors. Tag [walk].
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "naowalk/control/plan_check.hpp"
-#include "naowalk/control/robot.hpp"
+#include "naowalk/common/robot.hpp"
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
 
@@ -33,7 +33,7 @@ namespace ik = naowalk::ik;
 constexpr double kStandingSensorForceN = 6.5;
 
 // Perfect joint tracking and a constant standing load: the controller's work without physics.
-class IdealRobot : public control::Robot {
+class IdealRobot : public naowalk::Robot {
  public:
   explicit IdealRobot(const LegAngles& q_start) : q_(q_start) {}
   double TimeS() const override { return t_; }

@@ -113,10 +113,10 @@ class NaoStream {
     return frame;
   }
 
-  const naowalk::sim::UrdfModel& model() const { return model_; }
+  const naowalk::model::UrdfModel& model() const { return model_; }
 
  private:
-  naowalk::sim::UrdfModel model_;
+  naowalk::model::UrdfModel model_;
   std::vector<naowalk::render::PlannedFootprint> footprints_;
 };
 

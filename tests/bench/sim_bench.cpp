@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "naowalk/sim/nao_sim.hpp"
-#include "naowalk/sim/standing_pose.hpp"
+#include "naowalk/model/standing_pose.hpp"
 
 namespace {
 
@@ -61,7 +61,7 @@ struct Measured {
 Measured MeasureStanding(const naowalk::sim::SimOptions& options, const Settings& s,
                          const std::string* pose_path) {
   naowalk::sim::NaoSim sim(options);
-  sim.PlaceStanding(naowalk::sim::StandingLegAngles(sim.Model(), 0.30));
+  sim.PlaceStanding(naowalk::model::StandingLegAngles(sim.Model(), 0.30));
   if (pose_path != nullptr) WritePose(*pose_path, sim);
   for (int k = 0; k < s.warmup; ++k) sim.Advance(options.dt);
   std::vector<double> us(static_cast<size_t>(s.steps));

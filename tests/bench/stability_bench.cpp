@@ -1,4 +1,4 @@
-// Timing of the stability measurement (issue 5): ns per call, median over repeated batches, for
+// Timing of the stability measurement: ns per call, median over repeated batches, for
 // Measure on 8 sensors and for its pieces on the same inputs. Not a ctest; run it by hand:
 //   build/tests/bench/stability_bench
 #include <algorithm>

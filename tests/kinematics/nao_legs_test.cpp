@@ -21,7 +21,7 @@ using naowalk::testing::Uniform;
 
 namespace {
 
-// The leg built from the V5 URDF joint origins and axes (REFERENCE §3.1), independent of the DH
+// The leg built from the V5 URDF joint origins and axes (urdf/README.md), independent of the DH
 // tables: Rodrigues rotations about the URDF axes, origins as translations.
 Iso3 UrdfSolePose(Foot foot, const nk::LegVector& q) {
   const double side = foot == Foot::kLeft ? 1.0 : -1.0;
@@ -54,7 +54,7 @@ TEST_CASE("At the zero pose each sole is at (0, +-0.050, -0.33309) m, level", "[
   }
 }
 
-TEST_CASE("The DH legs equal the URDF joint chain (REFERENCE §4.5)", "[kinematics]") {
+TEST_CASE("The DH legs equal the URDF joint chain", "[kinematics]") {
   auto rng = SeededRng(90);
   for (const Foot foot : {Foot::kLeft, Foot::kRight}) {
     for (int s = 0; s < 2000; ++s) {

@@ -44,7 +44,7 @@ bool Matches(const std::string& field, double expected) {
 
 }  // namespace
 
-TEST_CASE("The CSV header starts with the columns issue 2 names", "[lipm]") {
+TEST_CASE("The CSV header starts with the trajectory columns", "[lipm]") {
   const std::string header(PlanCsvHeader());
   CHECK(header.rfind("t,step,phase,support,torso_x,torso_y,torso_z,swing_x,swing_y,swing_z,", 0) ==
         0);

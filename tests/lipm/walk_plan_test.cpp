@@ -128,7 +128,7 @@ Vec3 ExpectedEndVelocity(const WalkPlan& plan, const Oracle& o, int step) {
   return Vec3(o.alpha_x, -side * o.alpha_y, 0);
 }
 
-constexpr double kTol = 1e-9;  // the constraint tolerance of issue 2 [m, m/s]
+constexpr double kTol = 1e-9;  // the plan's constraint tolerance [m, m/s]
 
 }  // namespace
 

@@ -5,13 +5,12 @@ naowalk_module_test(render
     colour_test.cpp
     frame_dir_writer_test.cpp
     image_test.cpp
-    mesh_loader_test.cpp
     offscreen_renderer_test.cpp
     png_writer_test.cpp
+    primitive_meshes_test.cpp
     render_options_test.cpp
     robot_scene_test.cpp
     scene_validation_test.cpp
-    triangle_mesh_test.cpp
     video_writer_test.cpp
     walk_frame_test.cpp
     walk_video_test.cpp

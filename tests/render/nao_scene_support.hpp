@@ -8,22 +8,22 @@
 #include <vector>
 
 #include "naowalk/render/camera.hpp"
-#include "naowalk/sim/standing_pose.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/standing_pose.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::testing {
 
 // The NAO model of the source tree (NAOWALK_SOURCE_DIR is set by the test's CMake file).
-inline sim::UrdfModel LoadNao() {
-  return sim::LoadUrdfModel(std::string(NAOWALK_SOURCE_DIR) + "/urdf/nao.urdf");
+inline model::UrdfModel LoadNao() {
+  return model::LoadUrdfModel(std::string(NAOWALK_SOURCE_DIR) + "/urdf/nao.urdf");
 }
 
 // Every joint angle of model (UrdfModel::joints order): legs bent so that the torso origin is
 // torso_height above both soles, every other joint at 0.
-inline std::vector<double> StandingJoints(const sim::UrdfModel& model, double torso_height) {
+inline std::vector<double> StandingJoints(const model::UrdfModel& model, double torso_height) {
   std::vector<double> q(model.joints.size(), 0.0);
-  const LegAngles legs = sim::StandingLegAngles(model, torso_height);
+  const LegAngles legs = model::StandingLegAngles(model, torso_height);
   for (int i = 0; i < kLegJointCount; ++i) {
     q[static_cast<std::size_t>(model.JointIndex(kLegJointNames[static_cast<std::size_t>(i)]))] =
         legs[i];
@@ -33,11 +33,11 @@ inline std::vector<double> StandingJoints(const sim::UrdfModel& model, double to
 
 // World poses of the links of the robot standing with its soles on z = 0, its torso origin
 // torso_height above (x, y), facing +x.
-inline std::vector<Iso3> StandingLinkPoses(const sim::UrdfModel& model, double torso_height,
+inline std::vector<Iso3> StandingLinkPoses(const model::UrdfModel& model, double torso_height,
                                            double x = 0.0, double y = 0.0) {
   Iso3 X_W_torso = Iso3::Identity();
   X_W_torso.translation() = Vec3(x, y, torso_height);
-  return sim::LinkPoses(model, X_W_torso, StandingJoints(model, torso_height));
+  return model::LinkPoses(model, X_W_torso, StandingJoints(model, torso_height));
 }
 
 // An image-space box (pixels): [x_min, x_max] x [y_min, y_max].

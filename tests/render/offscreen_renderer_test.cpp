@@ -10,7 +10,6 @@
 #include "humanoid_scene_support.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/render/bitmap_font.hpp"
-#include "naowalk/render/triangle_mesh.hpp"
 #include "render_test_support.hpp"
 
 using naowalk::Vec2;

@@ -21,8 +21,8 @@ using naowalk::render::Image;
 using naowalk::render::MeshFile;
 using naowalk::render::Shape;
 using naowalk::render::Sphere;
-using naowalk::sim::UrdfGeometry;
-using naowalk::sim::UrdfVisual;
+using naowalk::model::UrdfGeometry;
+using naowalk::model::UrdfVisual;
 
 namespace {
 

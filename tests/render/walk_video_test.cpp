@@ -71,10 +71,10 @@ class StandingStream {
     return renderer.Render(scene, naowalk::render::FollowTorso(options.camera, frame.p_W_torso));
   }
 
-  const naowalk::sim::UrdfModel& model() const { return model_; }
+  const naowalk::model::UrdfModel& model() const { return model_; }
 
  private:
-  naowalk::sim::UrdfModel model_;
+  naowalk::model::UrdfModel model_;
   double t0_;
   std::vector<naowalk::render::PlannedFootprint> footprints_;
 };

@@ -6,8 +6,8 @@
 
 #include "naowalk/common/error.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
-#include "stl_box.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
+#include "model/stl_box.hpp"
 #include "test_support.hpp"
 
 namespace naowalk::sim {
@@ -27,7 +27,7 @@ Iso3 RandomPose(std::mt19937_64& rng) {
 }
 
 TEST_CASE("Bullet's link poses equal the URDF tree kinematics", "[sim]") {
-  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   BulletWorld world(model, WorldOptions{});
   CHECK(world.BodyCount() == 26);  // 26 revolute joints; fixed frames merged into their bodies
   auto rng = testing::SeededRng(11);
@@ -44,13 +44,13 @@ TEST_CASE("Bullet's link poses equal the URDF tree kinematics", "[sim]") {
       worst = std::max(worst, MaxAbsDiff(X_bullet[l].matrix(), X_tree[l].matrix()));
     }
     const MomentumState m = world.Momentum();
-    REQUIRE(MaxAbsDiff(m.p_W_com, CenterOfMass(model, X_tree)) < 1e-12);
+    REQUIRE(MaxAbsDiff(m.p_W_com, model::CenterOfMass(model, X_tree)) < 1e-12);
   }
   CHECK(worst < 1e-12);
 }
 
 TEST_CASE("Bullet's soles equal the DH model's leg FK: two models of the NAO agree", "[sim]") {
-  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   BulletWorld world(model, WorldOptions{});
   const std::array<int, 2> sole = {model.LinkIndex("l_sole"), model.LinkIndex("r_sole")};
   const auto& limits = kinematics::LegJointLimits();
@@ -85,13 +85,13 @@ TEST_CASE("Bullet's soles equal the DH model's leg FK: two models of the NAO agr
 }
 
 TEST_CASE("in free fall the momentum changes by gravity alone", "[sim]") {
-  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   WorldOptions options;
   BulletWorld world(model, options);
   // Joints free (no motor torque) and inside their limits: gravity alone moves every link alike.
   std::vector<double> q(model.joints.size(), 0.0);
   for (size_t j = 0; j < q.size(); ++j) {
-    if (model.joints[j].type == UrdfJointType::kRevolute) {
+    if (model.joints[j].type == model::UrdfJointType::kRevolute) {
       q[j] = 0.5 * (model.joints[j].lower + model.joints[j].upper);
     }
   }
@@ -124,8 +124,8 @@ TEST_CASE("an STL box collides through assimp and rests at its half height", "[s
     <collision><geometry><mesh filename=")" + path.string() + R"("/></geometry></collision>
   </link>
 </robot>)";
-  const UrdfModel model = ParseUrdfModel(xml, ".", "crate");
-  REQUIRE(model.links[0].collisions[0].geometry.type == UrdfGeometry::Type::kMesh);
+  const model::UrdfModel model = model::ParseUrdfModel(xml, ".", "crate");
+  REQUIRE(model.links[0].collisions[0].geometry.type == model::UrdfGeometry::Type::kMesh);
   WorldOptions options;
   BulletWorld world(model, options);
   Iso3 X = Iso3::Identity();
@@ -161,7 +161,7 @@ TEST_CASE("a model with a 13-joint branch runs on Bullet's own solver", "[sim]")
         << "<limit lower=\"-1\" upper=\"1\" velocity=\"5\" effort=\"1\"/></joint>";
   }
   xml << "</robot>";
-  const UrdfModel model = ParseUrdfModel(xml.str(), ".", "tail");
+  const model::UrdfModel model = model::ParseUrdfModel(xml.str(), ".", "tail");
   WorldOptions reference;
   reference.reference_solver = true;
   reference.hard_joint_rows_last = false;
@@ -182,7 +182,7 @@ TEST_CASE("a model with a 13-joint branch runs on Bullet's own solver", "[sim]")
 }
 
 TEST_CASE("fixed and mimic joints have no motor", "[sim]") {
-  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   BulletWorld world(model, WorldOptions{});
   CHECK_THROWS_WITH(world.SetJointMotor(model.JointIndex("RHipYawPitch"), 0, 0, 1, 0, 1),
                     Catch::Contains("'RHipYawPitch' has no motor"));
@@ -192,7 +192,7 @@ TEST_CASE("fixed and mimic joints have no motor", "[sim]") {
 }
 
 TEST_CASE("bad world options are rejected by name", "[sim]") {
-  const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
+  const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   WorldOptions options;
   options.dt = 0.0;
   CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("dt must be"));

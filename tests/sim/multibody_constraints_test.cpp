@@ -47,7 +47,7 @@ void Rest(BulletWorld& world, double q_arm, double q_other) {
 double GravityTorque(double q, double g) { return kArmMass * g * kArmLever * std::cos(q); }
 
 TEST_CASE("servo: the soft PD settles where its torque balances gravity", "[sim]") {
-  const UrdfModel model = ParseUrdfModel(BlockWithArms(-3, 3, ""), ".", "block");
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, ""), ".", "block");
   WorldOptions options;
   BulletWorld world(model, options);
   const int arm = model.JointIndex("pitch");
@@ -76,7 +76,7 @@ TEST_CASE("servo: the soft PD settles where its torque balances gravity", "[sim]
 }
 
 TEST_CASE("servo: the torque bound holds and a weak servo lets the arm drop", "[sim]") {
-  const UrdfModel model = ParseUrdfModel(BlockWithArms(-0.5, 0.5, ""), ".", "block");
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-0.5, 0.5, ""), ".", "block");
   WorldOptions options;
   BulletWorld world(model, options);
   const int arm = model.JointIndex("pitch");
@@ -94,7 +94,7 @@ TEST_CASE("servo: the torque bound holds and a weak servo lets the arm drop", "[
 }
 
 TEST_CASE("limits: a free arm falls onto its limit and stays there", "[sim]") {
-  const UrdfModel model = ParseUrdfModel(BlockWithArms(-0.5, 0.5, ""), ".", "block");
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-0.5, 0.5, ""), ".", "block");
   BulletWorld world(model, WorldOptions{});
   const int arm = model.JointIndex("pitch");
   const int other = model.JointIndex("other_pitch");
@@ -113,7 +113,7 @@ TEST_CASE("limits: a free arm falls onto its limit and stays there", "[sim]") {
 
 TEST_CASE("mimic: the coupled arm follows multiplier and offset under gravity", "[sim]") {
   const std::string mimic = "<mimic joint=\"pitch\" multiplier=\"-0.5\" offset=\"0.1\"/>";
-  const UrdfModel model = ParseUrdfModel(BlockWithArms(-3, 3, mimic), ".", "block");
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, mimic), ".", "block");
   REQUIRE(model.DegreesOfFreedom() == 1);
   BulletWorld world(model, WorldOptions{});
   const int arm = model.JointIndex("pitch");

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "naowalk/common/error.hpp"
-#include "naowalk/sim/standing_pose.hpp"
+#include "naowalk/model/standing_pose.hpp"
 #include "test_support.hpp"
 
 namespace naowalk::sim {
@@ -66,13 +66,13 @@ std::vector<Vec2> SupportPolygon(const GroundTruth& t) {
 
 NaoSim StandingSim(const SimOptions& options = SimOptions{}) {
   NaoSim sim(options);
-  sim.PlaceStanding(StandingLegAngles(sim.Model(), kStandingHeight));
+  sim.PlaceStanding(model::StandingLegAngles(sim.Model(), kStandingHeight));
   return sim;
 }
 
 TEST_CASE("standing 10 s: no fall, no drift, FSRs carry the weight at the contact CoP", "[sim]") {
   NaoSim sim(SimOptions{});
-  const LegAngles q_stand = StandingLegAngles(sim.Model(), kStandingHeight);
+  const LegAngles q_stand = model::StandingLegAngles(sim.Model(), kStandingHeight);
   sim.PlaceStanding(q_stand);
   const GroundTruth start = sim.Truth();
   CHECK(start.X_W_torso.translation().z() == Approx(kStandingHeight).epsilon(1e-12));
@@ -123,7 +123,7 @@ TEST_CASE("placement: soles level on the ground, their midpoint above the origin
 TEST_CASE("a servo told to go far at fraction 0.5 moves at half its maximum speed", "[sim]") {
   for (const char* joint : {"HeadYaw", "LShoulderPitch"}) {
     NaoSim sim = StandingSim();
-    const UrdfJoint& j = sim.Model().joints[static_cast<size_t>(sim.Model().JointIndex(joint))];
+    const model::UrdfJoint& j = sim.Model().joints[static_cast<size_t>(sim.Model().JointIndex(joint))];
     const double start = sim.JointAngle(joint);
     const double target = j.lower + 0.05;  // far away: more than 1 rad of travel
     sim.SetJointTarget(joint, target, 0.5);

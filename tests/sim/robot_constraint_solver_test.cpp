@@ -15,7 +15,7 @@
 #include "../../src/sim/robot_constraint_solver.hpp"
 #include "naowalk/common/nao_layout.hpp"
 #include "naowalk/sim/nao_sim.hpp"
-#include "naowalk/sim/standing_pose.hpp"
+#include "naowalk/model/standing_pose.hpp"
 
 namespace naowalk::sim {
 namespace {
@@ -30,7 +30,7 @@ struct Difference {
 
 Difference RunSideBySide(const SimOptions& a_options, const SimOptions& b_options, int steps) {
   NaoSim a(a_options), b(b_options);
-  const LegAngles q = StandingLegAngles(a.Model(), 0.30);
+  const LegAngles q = model::StandingLegAngles(a.Model(), 0.30);
   a.PlaceStanding(q);
   b.PlaceStanding(q);
   LegAngles targets = q;

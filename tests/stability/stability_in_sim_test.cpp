@@ -1,4 +1,4 @@
-// Issue 5's check in the simulator: the NAO standing in Bullet (pose B of the default walk), the
+// The stability measurement checked in the simulator: the NAO standing in Bullet (pose B of the default walk), the
 // margin measured from the FSRs (paper §4.2-4.3) against the ground truth, the contact CoP's
 // distance to the outline of both soles. The sensors sit inside the sole, so the FSR margin is
 // expected to be smaller by the distance between the sensor hull and the sole outline.

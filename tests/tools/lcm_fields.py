@@ -1,18 +1,48 @@
-"""The fields of the LCM types as declared in lcmtypes/naowalk/*.lcm (parsed here, independently
-of the generated code), and the CSV columns they must give."""
+"""The fields and constants of the LCM types as declared in lcmtypes/naowalk/*.lcm (parsed here,
+independently of the generated code), and the CSV columns they must give."""
+import glob
 import itertools
 import os
 import re
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 _FIELD = re.compile(r"^\s*(?!const\b|package\b)([A-Za-z_][\w.]*)\s+(\w+)((?:\s*\[\s*\w+\s*\])*)\s*;")
+_CONST = re.compile(r"^\s*const\s+u?int(?:8|16|32|64)_t\s+(\w+)\s*=\s*(-?\d+)\s*;")
+# A field documented as holding one of the constants: "int8_t status;  // STATUS_* of ...".
+_ENUM_FIELD = re.compile(r"^\s*u?int(?:8|16|32|64)_t\s+(\w+)\s*;\s*//\s*([A-Z][A-Z0-9]*_)\*")
+
+
+def type_names():
+    """The LCM types of lcmtypes/naowalk, e.g. ["controller_timing_t", ..., "walk_state_t"]."""
+    return sorted(os.path.basename(p)[:-len(".lcm")]
+                  for p in glob.glob(os.path.join(ROOT, "lcmtypes", "naowalk", "*.lcm")))
+
+
+def _source(type_name):
+    with open(os.path.join(ROOT, "lcmtypes", "naowalk", type_name + ".lcm")) as stream:
+        return stream.read()
+
+
+def declared_constants(type_name):
+    """{NAME: value} of the integer constants ("const int8_t NAME = V;") of the type."""
+    return {m.group(1): int(m.group(2)) for m in map(_CONST.match, _source(type_name).splitlines()) if m}
+
+
+def constant_fields(type_name):
+    """{field: PREFIX_} of the integer fields whose comment says they hold PREFIX_* constants of
+    the type (e.g. {"status": "STATUS_", "support_foot": "FOOT_"} for stability_t)."""
+    constants = declared_constants(type_name)
+    fields = {}
+    for match in map(_ENUM_FIELD.match, _source(type_name).splitlines()):
+        if match and any(name.startswith(match.group(2)) for name in constants):
+            fields[match.group(1)] = match.group(2)
+    return fields
 
 
 def declared_fields(type_name):
     """[(field, [dimension, ...])] of lcmtypes/naowalk/<type_name>.lcm; a dimension is an int
     or the name of the count field."""
-    with open(os.path.join(ROOT, "lcmtypes", "naowalk", type_name + ".lcm")) as stream:
-        text = re.sub(r"//[^\n]*", "", stream.read())
+    text = re.sub(r"//[^\n]*", "", _source(type_name))
     fields = []
     for line in text.splitlines():
         match = _FIELD.match(line)

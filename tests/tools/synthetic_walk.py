@@ -19,6 +19,20 @@ JOINTS = [side + joint for side in "LR" for joint in
 FSR_LEFT = np.array([[0.070, 0.030], [0.070, -0.023], [-0.030, 0.030], [-0.030, -0.019]])
 FSR_RIGHT = FSR_LEFT * np.array([1.0, -1.0])
 STEP_LENGTH, FOOT_Y, LIFT = 0.04, 0.05, 0.02
+# The LCM constants the messages carry: the generated types' own (lcmtypes/naowalk/*.lcm).
+STATE, STABILITY = naowalk.walk_state_t, naowalk.stability_t
+LEFT, RIGHT = STATE.FOOT_LEFT, STATE.FOOT_RIGHT
+# Index of each foot's first sensor in stability_t.fsr (LFsr* then RFsr*, four each).
+FSR_FIRST = {LEFT: 0, RIGHT: 4}
+
+
+def _other(foot):
+    return RIGHT if foot == LEFT else LEFT
+
+
+def _support(step):
+    """The support foot of a step: the left one in the first step, then alternating."""
+    return LEFT if step % 2 == 0 else RIGHT
 
 
 def _yaw_quaternion(yaw):
@@ -85,7 +99,7 @@ def write(path, seed=3):
     step_s = TS + TD
     walk_s = STEPS * step_s
     cycles = int(round((2 * STAND_S + walk_s) / 0.02))
-    feet = {0: np.array([0.0, FOOT_Y]), 1: np.array([0.0, -FOOT_Y])}  # foot -> world x y
+    feet = {LEFT: np.array([0.0, FOOT_Y]), RIGHT: np.array([0.0, -FOOT_Y])}  # foot -> world x y
     truth = {name: [] for name in ("cop_W", "cop_gt_W", "margin", "margin_gt", "support_foot",
                                    "q_commanded", "q_reference", "q_measured", "walking")}
     max_aos = 0
@@ -96,10 +110,11 @@ def write(path, seed=3):
         tw = t - STAND_S
         step = -1 if tw < 0 else min(int(tw // step_s), STEPS)
         tau = tw - step * step_s if 0 <= step < STEPS else 0.0
-        support = step % 2 if 0 <= step < STEPS else 0
-        swing = 1 - support
+        support = _support(step) if 0 <= step < STEPS else LEFT
+        swing = _other(support)
         if step != last_step and 0 <= step < STEPS and last_step >= 0:
-            feet[1 - (last_step % 2)] = feet[1 - (last_step % 2)] + np.array([STEP_LENGTH * 2, 0.0])
+            moved = _other(_support(last_step))
+            feet[moved] = feet[moved] + np.array([STEP_LENGTH * 2, 0.0])
         last_step = step
         single = 0 <= step < STEPS and TD / 2 <= tau < TD / 2 + TS
         s = (tau - TD / 2) / TS if single else 0.0
@@ -116,16 +131,17 @@ def write(path, seed=3):
 
         def to_S(xy_W):
             return (R_WS.T @ (np.array([xy_W[0], xy_W[1], 0.0]) - p_WS))[:2]
-        support_fsr = FSR_LEFT if support == 0 else FSR_RIGHT
-        swing_fsr = FSR_LEFT if swing == 0 else FSR_RIGHT
+        support_fsr = FSR_LEFT if support == LEFT else FSR_RIGHT
+        swing_fsr = FSR_LEFT if swing == LEFT else FSR_RIGHT
         fsr_S = np.zeros((8, 3))
         fsr_W_support = np.array([feet[support] + p for p in support_fsr])
         fsr_W_swing = np.array([swing_xy + p for p in swing_fsr])
         for i in range(4):
-            fsr_S[4 * support + i, :2] = to_S(fsr_W_support[i])
-            fsr_S[4 * swing + i, :2] = to_S(fsr_W_swing[i])
-            fsr_S[4 * swing + i, 2] = swing_z
-        on_ground = np.array([1 if (i // 4 == support or fsr_S[i, 2] < Z_EPS) else 0 for i in range(8)],
+            fsr_S[FSR_FIRST[support] + i, :2] = to_S(fsr_W_support[i])
+            fsr_S[FSR_FIRST[swing] + i, :2] = to_S(fsr_W_swing[i])
+            fsr_S[FSR_FIRST[swing] + i, 2] = swing_z
+        on_support = [FSR_FIRST[support] <= i < FSR_FIRST[support] + 4 for i in range(8)]
+        on_ground = np.array([1 if (on_support[i] or fsr_S[i, 2] < Z_EPS) else 0 for i in range(8)],
                              dtype=np.int8)
         aos = _hull(fsr_S[on_ground == 1, :2])
         max_aos = max(max_aos, len(aos))
@@ -147,13 +163,16 @@ def write(path, seed=3):
         margin, margin_gt = _margin(cop_S, aos), _margin(cop_gt_S, aos)
 
         forces = np.where(on_ground == 1, 10.0, 0.3) + rng.normal(0.0, 0.05, 8)
-        phase = 2 if single else (1 if 0 <= step < STEPS else 0)
+        phase = (STATE.PHASE_SINGLE_SUPPORT if single else
+                 STATE.PHASE_DOUBLE_SUPPORT if 0 <= step < STEPS else STATE.PHASE_STAND)
+        step_kind = (STATE.STEP_INITIAL if step <= 0 else
+                     STATE.STEP_FINAL if step >= STEPS - 1 else STATE.STEP_NORMAL)
         q_commanded = np.array([0.3 * math.sin(2 * math.pi * t / step_s + j) for j in range(12)])
         q_reference = np.array([0.3 * math.sin(2 * math.pi * (t - 0.02) / step_s + j) for j in range(12)])
         q_measured = np.array([0.3 * math.sin(2 * math.pi * (t - 0.04) / step_s + j) for j in range(12)])
 
         state = naowalk.walk_state_t()
-        state.utime, state.step, state.step_kind = utime, step, 0 if step <= 0 else (2 if step >= STEPS - 1 else 1)
+        state.utime, state.step, state.step_kind = utime, step, step_kind
         state.phase, state.t_step, state.support_foot = phase, tau, support
         state.num_joints, state.joint_names = 12, list(JOINTS)
         state.q_reference, state.q_commanded, state.q_measured = list(q_reference), list(q_commanded), list(q_measured)
@@ -167,7 +186,7 @@ def write(path, seed=3):
 
         stability = naowalk.stability_t()
         stability.utime, stability.support_foot = utime, support
-        stability.status = 1 if margin > 0 else 2
+        stability.status = STABILITY.STATUS_STABLE if margin > 0 else STABILITY.STATUS_UNSTABLE
         stability.fsr, stability.fsr_on_ground = list(forces), list(int(v) for v in on_ground)
         stability.fsr_S = [list(row) for row in fsr_S]
         stability.cop_S, stability.cop_gt_S, stability.zmp_S = list(cop_S), list(cop_gt_S), list(cop_gt_S)

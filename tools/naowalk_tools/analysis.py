@@ -1,13 +1,11 @@
 """Quantities derived from a decoded walk log: margin series and statistics over the walking
 cycles, world-frame CoP and support polygons, joint tracking errors, planned against estimated
 and true poses, controller timing."""
+import naowalk
 import numpy as np
 
-# LCM constants (lcmtypes/naowalk/*.lcm).
-STATUS_NOT_MEASURED = 0
-STATUS_NO_CONTACT = 3
-FOOT_LEFT = 0
-PHASE_SINGLE_SUPPORT = 2
+# The LCM constants (STATUS_*, FOOT_*, PHASE_*) are the generated types' own (naowalk.stability_t,
+# naowalk.walk_state_t, naowalk.sim_truth_t: lcmtypes/naowalk/*.lcm), never copies.
 BUDGET_US = 20000.0  # the NAO's 20 ms controller cycle (paper §4.5)
 NEAR_EDGE_M = 0.001  # a margin below this is "near the edge" of the area of support
 
@@ -45,6 +43,13 @@ def walking_mask(log):
     return mask
 
 
+def _has_cop(status):
+    """Boolean per stability status (array): True where a CoP was measured, i.e. measurement was
+    on and some sensor had contact (neither STATUS_NOT_MEASURED nor STATUS_NO_CONTACT)."""
+    return ((status != naowalk.stability_t.STATUS_NOT_MEASURED)
+            & (status != naowalk.stability_t.STATUS_NO_CONTACT))
+
+
 def margins(log):
     """(t s, measured margin m, ground-truth margin m) per stability message; the measured
     margin is NaN where it was not measured or no sensor had contact, both are NaN where
@@ -53,8 +58,8 @@ def margins(log):
     status = stability.array("status") if len(stability) else np.zeros(0, dtype=int)
     margin = stability.array("margin").astype(float) if len(stability) else np.zeros(0)
     margin_gt = stability.array("margin_gt").astype(float) if len(stability) else np.zeros(0)
-    margin[(status == STATUS_NOT_MEASURED) | (status == STATUS_NO_CONTACT)] = np.nan
-    margin_gt[status == STATUS_NOT_MEASURED] = np.nan
+    margin[~_has_cop(status)] = np.nan
+    margin_gt[status == naowalk.stability_t.STATUS_NOT_MEASURED] = np.nan
     return stability.t, margin, margin_gt
 
 
@@ -91,7 +96,7 @@ def cop_error_rms(log):
     if not len(stability):
         return float("nan")
     status = stability.array("status")
-    keep = walking_mask(log) & (status != STATUS_NOT_MEASURED) & (status != STATUS_NO_CONTACT)
+    keep = walking_mask(log) & _has_cop(status)
     if not keep.any():
         return float("nan")
     error = stability.array("cop_S")[keep] - stability.array("cop_gt_S")[keep]
@@ -127,7 +132,7 @@ def cop_world(log):
     i_stab, R_WS, p_WS = support_poses_world(log)
     stability = log.stability
     status = stability.array("status")[i_stab]
-    keep = (status != STATUS_NOT_MEASURED) & (status != STATUS_NO_CONTACT)
+    keep = _has_cop(status)
     i_stab, R_WS, p_WS = i_stab[keep], R_WS[keep], p_WS[keep]
     cop = to_world_xy(R_WS, p_WS, stability.array("cop_S")[i_stab][:, None, :])[:, 0, :]
     cop_gt = to_world_xy(R_WS, p_WS, stability.array("cop_gt_S")[i_stab][:, None, :])[:, 0, :]
@@ -158,7 +163,7 @@ def tracking_errors(log, joint):
     if joint.startswith("swing:"):
         base = joint[len("swing:"):]
         left, right = joint_index(log, "L" + base), joint_index(log, "R" + base)
-        column = np.where(state.array("support_foot") == FOOT_LEFT, right, left)
+        column = np.where(state.array("support_foot") == naowalk.walk_state_t.FOOT_LEFT, right, left)
     else:
         column = np.full(len(state), joint_index(log, joint))
     rows = np.arange(len(state))
@@ -178,7 +183,10 @@ def pose_tracking(log):
     i_state, i_truth = matched_indices(state, log.truth)
     if len(i_state):
         t = log.truth
+        # sim_truth_t indexes its feet by FOOT_*, the values of walk_state_t's support_foot.
         support = state.array("support_foot")[i_state].astype(int)
+        moving = np.where(support == naowalk.walk_state_t.FOOT_LEFT, naowalk.walk_state_t.FOOT_RIGHT,
+                          naowalk.walk_state_t.FOOT_LEFT)
         rows = np.arange(len(i_state))
         p_W_sole = t.array("p_W_sole").astype(float)[i_truth]
         R_W_sole = quaternion_to_matrix(t.array("q_W_sole")[i_truth])
@@ -188,7 +196,7 @@ def pose_tracking(log):
             return np.einsum("nji,nj->ni", R_WS, p_W - p_WS)  # R_WS^T (p - p_WS)
 
         truth[0][i_state] = in_support(t.array("p_W_torso").astype(float)[i_truth])
-        truth[1][i_state] = in_support(p_W_sole[rows, 1 - support])
+        truth[1][i_state] = in_support(p_W_sole[rows, moving])
     return {"t": state.t, "planned": planned, "estimated": estimated, "truth": truth}
 
 
@@ -222,7 +230,7 @@ def single_support_spans(log):
     state = log.state
     if not len(state):
         return []
-    single = state.array("phase") == PHASE_SINGLE_SUPPORT
+    single = state.array("phase") == naowalk.walk_state_t.PHASE_SINGLE_SUPPORT
     t = state.t
     spans, start = [], None
     for k, flag in enumerate(single):

@@ -13,7 +13,7 @@ import numpy as np
 
 from .errors import ToolError
 
-# Channel name -> generated LCM type of its messages (issue 6).
+# Channel name -> generated LCM type of its messages.
 CHANNEL_TYPES = {
     "NAOWALK_PARAMS": naowalk.walk_params_t,
     "NAOWALK_STATE": naowalk.walk_state_t,

@@ -14,7 +14,7 @@ import time
 
 from .errors import ToolError
 
-# naowalk walk's exit codes (issue 6).
+# naowalk walk's exit codes.
 OUTCOMES = {0: "walked", 1: "fell", 2: "bad input"}
 # Flags a runner sets itself for every run.
 RUNNER_FLAGS = ("--log", "--out", "--quiet")

@@ -5,7 +5,7 @@ import math
 
 from . import analysis, logreader
 
-# The keys of naowalk walk's summary.json (issue 6), in the order of the CSV.
+# The keys of naowalk walk's summary.json, in the order of the CSV.
 SUMMARY_KEYS = [
     "steps_planned", "steps_completed", "fell", "fall_time_s", "distance_m", "margin_min_m",
     "margin_mean_m", "margin_gt_min_m", "ik_failures", "ik_iterations_mean", "cycle_us_median",

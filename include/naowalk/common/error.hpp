@@ -1,5 +1,5 @@
 #pragma once
-// The project's three error tiers (DESIGN.md §3):
+// The project's three error tiers (README.md, Architecture):
 //  1. caller mistakes throw InputError with a message naming the thing and its value;
 //  2. broken internal invariants abort through NAOWALK_INVARIANT (never assert());
 //  3. expected numerical outcomes are returned as values (e.g. an IK status), not thrown.

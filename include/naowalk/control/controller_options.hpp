@@ -22,7 +22,7 @@ struct ControllerOptions {
   ik::IkMethod ik_method = ik::IkMethod::kLevenbergMarquardt;  // paper's best solver (§4.5)
   ik::IkOptions ik = WalkIkOptions();                          // solver parameters
   PoseTolerance accept{};  // a solution within this of p_d is sent (otherwise: IK failure)
-  double speed_fraction = 0.5;  // ALMotion fractionMaxSpeed in (0, 1] (DESIGN §5: robust 0.5-1)
+  double speed_fraction = 0.5;  // ALMotion fractionMaxSpeed in (0, 1] (walks from 0.5 to 1 in Bullet)
   bool measure = true;          // compute CoP, AoS and margin every cycle (§4.5, Figure 21)
   AngleSource angles = AngleSource::kReference;  // the paper's choice for §4.4 (§4.3)
   stability::MeasureOptions stability{};         // z_eps 1 cm, filtered (the paper's choices)

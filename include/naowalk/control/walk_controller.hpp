@@ -6,7 +6,7 @@
 #include <array>
 
 #include "naowalk/control/controller_options.hpp"
-#include "naowalk/control/robot.hpp"
+#include "naowalk/common/robot.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Running statistics of a walk, cycle by cycle, for its summary (issue 6: margins, IK effort,
+// Running statistics of a walk, cycle by cycle, for its summary (margins, IK effort,
 // controller time, tracking error per joint, paper §4.5; the plan against the true poses).
 
 #include <array>

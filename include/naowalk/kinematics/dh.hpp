@@ -1,6 +1,6 @@
 #pragma once
 // The Denavit-Hartenberg transform of one revolute joint, modified (Craig) convention
-// (paper eq. 52, REFERENCE §4.1).
+// (paper eq. 52; the NAO's tables in urdf/README.md).
 
 #include "naowalk/common/types.hpp"
 

@@ -1,8 +1,8 @@
 #pragma once
-// The NAO (H25 V5) leg model of REFERENCE §4.2-4.3 in metres (paper §3.2.2): the two legs
+// The NAO (H25 V5) leg model of urdf/README.md (DH legs) in metres (paper §3.2.2): the two legs
 // torso -> sole and the two foot-to-foot chains support sole -> torso -> swing sole, plus the
-// URDF V5 joint limits (REFERENCE §3.1). FootHeight is 45.19 mm (kFootHeight, the V3.3+ value
-// the REFERENCE DH tables were verified with), not the URDF's 45.11 mm.
+// URDF V5 joint limits (urdf/README.md). FootHeight is 45.19 mm (kFootHeight, the V3.3+ value
+// the published DH tables were verified with), not the URDF's 45.11 mm.
 // Frames: torso (x forward, y left, z up); each sole frame is the AnkleRoll frame moved
 // FootHeight down, parallel to the torso at the zero pose.
 
@@ -23,7 +23,7 @@ inline constexpr double kTibiaLength = 0.1029;  // m, KneePitch to AnklePitch
 // One leg's angles in LegJoint order (HipYawPitch ... AnkleRoll), rad.
 using LegVector = Eigen::Matrix<double, kJointsPerLeg, 1>;
 
-// REFERENCE §4.2 (left) / §4.3 (right) in m: Base = Trans(0, +-HipOffsetY, -HipOffsetZ), six DH
+// The left / right leg of urdf/README.md in m: Base = Trans(0, +-HipOffsetY, -HipOffsetZ), six DH
 // joints in LegJoint order, End = RotZ(pi) RotY(-pi/2) Trans(0, 0, -FootHeight).
 DhChain LegDhChain(Foot foot);
 
@@ -76,7 +76,7 @@ struct JointLimits {
   LegAngles max_velocity;
 };
 
-// The ros-naoqi V5 URDF values (REFERENCE §3.1).
+// The ros-naoqi V5 URDF values (urdf/README.md).
 const JointLimits& LegJointLimits();
 
 }  // namespace naowalk::kinematics

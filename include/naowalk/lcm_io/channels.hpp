@@ -1,5 +1,5 @@
 #pragma once
-// The LCM channels of a walk (issue 6). Each carries one generated type of lcmtypes/naowalk.
+// The LCM channels of a walk. Each carries one generated type of lcmtypes/naowalk.
 
 #include <string_view>
 

@@ -10,7 +10,7 @@ namespace naowalk::lipm {
 //  - sx 3.5 cm, sy 5 cm, y_off 16 mm, zc 30 cm, zm 5 cm: the most stable settings of paper §4.4
 //    (figures 15-19) on the real NAO.
 //  - ts 1.5 s, td 0.75 s (2.25 s per normal step, td/ts = 0.5 as in §4.4): the most robust timing
-//    measured in Bullet (DESIGN.md §5; ts <= 0.5 s fell there). The paper's 11.25 s per step
+//    measured in Bullet (ts <= 0.5 s fell there). The paper's 11.25 s per step
 //    (ts 7.5 s, td 3.75 s) also walks, only slowly.
 //  - steps 8, the length of the measured Bullet runs.
 //

@@ -19,7 +19,7 @@
 //  - y_off is used only through s'_y = s_y + y_off when planning the torso (§2.4): the torso
 //    still starts and ends every step midway between the feet (eq. 7). The translation
 //    y'_t = y_t + y_off is not applied: it makes the torso jump 2 y_off at every support change
-//    (DESIGN.md §5), whereas this reading keeps position and velocity continuous.
+//    (32 mm at the defaults), whereas this reading keeps position and velocity continuous.
 //  - Support frame (eq. 76): delta_x = -s_x for every step, initial steps included. Eqs. 39-41
 //    place the torso's start and the support foot both at x = s_x in the first step's planning
 //    frame, so eq. 76's delta_x = 0 would put the support sole s_x ahead of where it is.

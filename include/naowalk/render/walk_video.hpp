@@ -13,7 +13,7 @@
 #include "naowalk/render/offscreen_renderer.hpp"
 #include "naowalk/render/video_writer.hpp"
 #include "naowalk/render/walk_frame.hpp"
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::render {
 
@@ -51,10 +51,10 @@ class WalkVideo {
   int FramesDue(double t) const;
 
   // Offers the frame of one control cycle: model and its world link poses X_W_links (UrdfModel
-  // links order, as sim::LinkPoses gives them) and the rest of the picture. Renders it and writes
+  // links order, as model::LinkPoses gives them) and the rest of the picture. Renders it and writes
   // it FramesDue(frame.t) times. InputError when frame.t is earlier than the previous frame's or
   // not finite, or the link poses do not match the model; RenderError when ffmpeg fails.
-  void AddFrame(const sim::UrdfModel& model, std::span<const Iso3> X_W_links,
+  void AddFrame(const model::UrdfModel& model, std::span<const Iso3> X_W_links,
                 const WalkFrame& frame);
 
   // Finishes the video and waits for ffmpeg (RenderError with its message when it failed). Later

@@ -1,5 +1,5 @@
 #pragma once
-// A UrdfModel as a Bullet btMultiBody (double precision) with a floating base, standing on flat
+// A model::UrdfModel as a Bullet btMultiBody (double precision) with a floating base, standing on flat
 // ground. Bullet stays behind this interface: no Bullet header is included here.
 //
 // Construction: links joined by fixed joints become one rigid body (masses and inertias lumped);
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::sim {
 
@@ -68,12 +68,12 @@ class BulletWorld {
  public:
   // Builds the world; throws InputError for bad options, an unreadable mesh or a model whose
   // root has no mass. Keeps its own copy of the model.
-  BulletWorld(const UrdfModel& model, const WorldOptions& options);
+  BulletWorld(const model::UrdfModel& model, const WorldOptions& options);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;
 
-  const UrdfModel& Model() const;
+  const model::UrdfModel& Model() const;
   const WorldOptions& Options() const;
 
   // Teleports the robot: root link pose X_W_root, joint angles (one per model joint, rad; mimic

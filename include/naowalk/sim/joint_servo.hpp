@@ -27,7 +27,7 @@ class JointServo {
   // New target (clamped to the limits, rad) reached at speed_fraction x max_velocity;
   // speed_fraction must be in (0, 1]. With spread_s > 0 the setpoint moves there evenly over
   // spread_s (never faster than that speed): the NAO's joint boards interpolate a command over
-  // the control period instead of jumping at full speed and waiting (DESIGN.md §5).
+  // the control period instead of jumping at full speed and waiting (README.md, Joint servos).
   void SetTarget(double angle, double speed_fraction, double spread_s = 0.0);
   // Stiffness in [0, 1]; 0 leaves the joint free, 1 allows the full effort.
   void SetStiffness(double stiffness);

@@ -1,6 +1,6 @@
 #pragma once
-// The NAO in Bullet (issue 4): the project's URDF as a floating-base multibody on flat ground,
-// ALMotion-like joint servos, 8 simulated FSRs and the ground truth. Implements control::Robot.
+// The NAO in Bullet: the project's URDF as a floating-base multibody on flat ground,
+// ALMotion-like joint servos, 8 simulated FSRs and the ground truth. Implements naowalk::Robot.
 
 #include <cstdint>
 #include <memory>
@@ -9,12 +9,12 @@
 #include <string_view>
 #include <vector>
 
-#include "naowalk/control/robot.hpp"
+#include "naowalk/common/robot.hpp"
 #include "naowalk/sim/bullet_world.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 #include "naowalk/sim/joint_servo.hpp"
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::sim {
 
@@ -34,7 +34,7 @@ struct SimOptions {
   std::uint64_t seed = 0;             // seeds the FSR noise model
   FsrNoise fsr_noise{};               // off by default
   // Each FSR reads at most this force, N; 0 (the default): no saturation, each foot's readings
-  // sum to its normal force. The NAO's sensors work over 0-25 N (REFERENCE §5.1).
+  // sum to its normal force. The NAO's sensors work over 0-25 N (urdf/README.md).
   double fsr_range_max = 0.0;
   bool quantise_encoders = false;     // measured angles on the encoders' 0.1 degree grid
   // Servo PD gains per joint: stiffness K = effort / servo_full_torque_error, so the PD asks for
@@ -53,7 +53,7 @@ struct LinkPose {
 };
 
 // The simulated NAO. Deterministic: the same options and calls give the same numbers.
-class NaoSim : public control::Robot {
+class NaoSim : public Robot {
  public:
   // Loads options.urdf_path and builds the world; throws InputError for a bad file or option, or
   // a model without the NAO's leg joints, sole frames (l_sole, r_sole), FSR frames or imu frame.
@@ -75,7 +75,7 @@ class NaoSim : public control::Robot {
   // Runs the physics for `seconds` (>= 0, a whole number of steps of options.dt).
   void Advance(double seconds);
 
-  // control::Robot.
+  // Robot.
   double TimeS() const override;
   LegAngles ReferenceLegAngles() const override;
   LegAngles MeasuredLegAngles() const override;
@@ -103,7 +103,7 @@ class NaoSim : public control::Robot {
   // World pose of every URDF link, for rendering.
   std::vector<LinkPose> LinkPoses() const;
 
-  const UrdfModel& Model() const;
+  const model::UrdfModel& Model() const;
   const SimOptions& Options() const { return options_; }
   const BulletWorld& World() const;
 

@@ -1,4 +1,4 @@
-#include "naowalk/render/triangle_mesh.hpp"
+#include "naowalk/render/primitive_meshes.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -9,36 +9,32 @@
 
 #include "naowalk/common/error.hpp"
 
-using naowalk::render::TriangleMesh;
-using V3 = Eigen::Vector3f;
+using naowalk::model::TriangleMesh;
+using V3 = naowalk::Vec3;
 
 namespace {
 
 // Volume enclosed by a closed, outward-wound mesh (divergence theorem).
 double Volume(const TriangleMesh& mesh) {
   double volume = 0.0;
-  for (std::size_t k = 0; k < mesh.indices.size(); k += 3) {
-    const Eigen::Vector3d a = mesh.positions[mesh.indices[k]].cast<double>();
-    const Eigen::Vector3d b = mesh.positions[mesh.indices[k + 1]].cast<double>();
-    const Eigen::Vector3d c = mesh.positions[mesh.indices[k + 2]].cast<double>();
-    volume += a.dot(b.cross(c)) / 6.0;
+  for (const auto& t : mesh.triangles) {
+    const V3& a = mesh.vertices[t[0]];
+    volume += a.dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
   }
   return volume;
 }
 
 using Key = std::tuple<long, long, long>;
-Key KeyOf(const V3& p) {
-  return {std::lround(p.x() * 1e5F), std::lround(p.y() * 1e5F), std::lround(p.z() * 1e5F)};
-}
+Key KeyOf(const V3& p) { return {std::lround(p.x() * 1e5), std::lround(p.y() * 1e5), std::lround(p.z() * 1e5)}; }
 
 // Every directed edge (by vertex position) is matched by exactly one reversed edge: the surface is
 // closed and consistently wound. Zero-length edges are ignored.
 bool ClosedAndConsistent(const TriangleMesh& mesh) {
   std::map<std::pair<Key, Key>, int> edges;
-  for (std::size_t k = 0; k < mesh.indices.size(); k += 3) {
+  for (const auto& t : mesh.triangles) {
     for (int e = 0; e < 3; ++e) {
-      const Key from = KeyOf(mesh.positions[mesh.indices[k + e]]);
-      const Key to = KeyOf(mesh.positions[mesh.indices[k + (e + 1) % 3]]);
+      const Key from = KeyOf(mesh.vertices[t[e]]);
+      const Key to = KeyOf(mesh.vertices[t[(e + 1) % 3]]);
       if (from != to) ++edges[{from, to}];
     }
   }
@@ -52,15 +48,13 @@ bool ClosedAndConsistent(const TriangleMesh& mesh) {
 // Unit normals, every vertex normal on the outer side of each triangle using it, no degenerate
 // triangles.
 void CheckNormals(const TriangleMesh& mesh) {
-  REQUIRE(mesh.normals.size() == mesh.positions.size());
-  REQUIRE(mesh.indices.size() % 3 == 0);
-  for (const V3& n : mesh.normals) CHECK(n.norm() == Approx(1.0F).epsilon(1e-5));
-  for (std::size_t k = 0; k < mesh.indices.size(); k += 3) {
-    const V3& a = mesh.positions[mesh.indices[k]];
-    const V3 face =
-        (mesh.positions[mesh.indices[k + 1]] - a).cross(mesh.positions[mesh.indices[k + 2]] - a);
-    REQUIRE(face.norm() > 1e-6F);
-    for (int e = 0; e < 3; ++e) CHECK(face.dot(mesh.normals[mesh.indices[k + e]]) > 0.0F);
+  REQUIRE(mesh.normals.size() == mesh.vertices.size());
+  for (const V3& n : mesh.normals) CHECK(n.norm() == Approx(1.0).epsilon(1e-9));
+  for (const auto& t : mesh.triangles) {
+    const V3& a = mesh.vertices[t[0]];
+    const V3 face = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a);
+    REQUIRE(face.norm() > 1e-6);
+    for (int e = 0; e < 3; ++e) CHECK(face.dot(mesh.normals[t[e]]) > 0.0);
   }
 }
 
@@ -68,12 +62,12 @@ void CheckNormals(const TriangleMesh& mesh) {
 
 TEST_CASE("The unit box is the closed cube [-1, 1]^3 with flat outward normals", "[render]") {
   const TriangleMesh box = naowalk::render::MakeUnitBox();
-  CHECK(box.positions.size() == 24U);
-  CHECK(box.indices.size() == 36U);
+  CHECK(box.vertices.size() == 24U);
+  CHECK(box.triangles.size() == 12U);
   CheckNormals(box);
   CHECK(ClosedAndConsistent(box));
   CHECK(Volume(box) == Approx(8.0));
-  for (const V3& p : box.positions) CHECK(p.cwiseAbs().maxCoeff() == 1.0F);
+  for (const V3& p : box.vertices) CHECK(p.cwiseAbs().maxCoeff() == 1.0);
 }
 
 TEST_CASE("The unit cylinder is a closed prism of radius 1 and length 1", "[render]") {
@@ -84,9 +78,9 @@ TEST_CASE("The unit cylinder is a closed prism of radius 1 and length 1", "[rend
     // A regular n-gon of circumradius 1 has area n/2 sin(2 pi / n).
     CHECK(Volume(cylinder) ==
           Approx(0.5 * segments * std::sin(2.0 * std::numbers::pi / segments)).epsilon(1e-6));
-    for (const V3& p : cylinder.positions) {
-      CHECK(std::abs(p.z()) <= 0.5F);
-      CHECK(p.head<2>().norm() <= 1.0F + 1e-6F);
+    for (const V3& p : cylinder.vertices) {
+      CHECK(std::abs(p.z()) <= 0.5);
+      CHECK(p.head<2>().norm() <= 1.0 + 1e-9);
     }
   }
   REQUIRE_THROWS_AS(naowalk::render::MakeUnitCylinder(2), naowalk::InputError);
@@ -96,9 +90,9 @@ TEST_CASE("The unit sphere is closed, on radius 1, with normals along the radius
   const TriangleMesh sphere = naowalk::render::MakeUnitSphere(24, 12);
   CheckNormals(sphere);
   CHECK(ClosedAndConsistent(sphere));
-  for (std::size_t i = 0; i < sphere.positions.size(); ++i) {
-    CHECK(sphere.positions[i].norm() == Approx(1.0F).epsilon(1e-6));
-    CHECK((sphere.normals[i] - sphere.positions[i]).norm() < 1e-6F);
+  for (std::size_t i = 0; i < sphere.vertices.size(); ++i) {
+    CHECK(sphere.vertices[i].norm() == Approx(1.0).epsilon(1e-9));
+    CHECK((sphere.normals[i] - sphere.vertices[i]).norm() < 1e-9);
   }
   // An inscribed polyhedron: a little less than 4/3 pi, more so with fewer facets.
   const double coarse = Volume(naowalk::render::MakeUnitSphere(8, 4));

@@ -7,9 +7,9 @@
 #include <utility>
 
 #include "naowalk/common/nao_layout.hpp"
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 // The neutral pose of the joints other than the legs, as NaoSim::PlaceStanding sets it (and the
 // renderer redraws logged walks with): head straight, arms hanging at the sides with slightly
@@ -26,4 +26,4 @@ inline constexpr std::pair<std::string_view, double> kNeutralUpperBody[] = {
 // InputError when the model lacks the NAO leg joints or the height cannot be reached.
 LegAngles StandingLegAngles(const UrdfModel& model, double torso_height);
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

@@ -1,17 +1,17 @@
-#include "naowalk/sim/standing_pose.hpp"
+#include "naowalk/model/standing_pose.hpp"
 
 #include <catch2/catch.hpp>
 #include <vector>
 
 #include "naowalk/common/error.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
-#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 #include "test_support.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 namespace {
 
-TEST_CASE("standing pose: torso at the height above flat soles under the hips", "[sim]") {
+TEST_CASE("standing pose: torso at the height above flat soles under the hips", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   for (double height : {0.26, 0.30, 0.32}) {
     const LegAngles q_legs = StandingLegAngles(model, height);
@@ -33,7 +33,7 @@ TEST_CASE("standing pose: torso at the height above flat soles under the hips", 
   }
 }
 
-TEST_CASE("the DH leg model puts the standing soles at the same place", "[sim]") {
+TEST_CASE("the DH leg model puts the standing soles at the same place", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   const LegAngles q = StandingLegAngles(model, 0.30);
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
@@ -45,7 +45,7 @@ TEST_CASE("the DH leg model puts the standing soles at the same place", "[sim]")
   }
 }
 
-TEST_CASE("an unreachable height is an input error", "[sim]") {
+TEST_CASE("an unreachable height is an input error", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   CHECK_THROWS_WITH(StandingLegAngles(model, 0.40),
                     Catch::Contains("torso_height must be reachable"));
@@ -53,4 +53,4 @@ TEST_CASE("an unreachable height is an input error", "[sim]") {
 }
 
 }  // namespace
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

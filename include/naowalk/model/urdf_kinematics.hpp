@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 // The child link frame in the parent link frame for joint angle q (rad):
 // X_parent_joint * Rotation(axis, q); q is ignored for a fixed joint.
@@ -32,4 +32,4 @@ std::vector<Iso3> LinkPoses(const UrdfModel& model, const Iso3& X_W_root,
 // Whole-body centre of mass in W from link poses X_W_links (as LinkPoses gives them), m.
 Vec3 CenterOfMass(const UrdfModel& model, const std::vector<Iso3>& X_W_links);
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

@@ -1,15 +1,16 @@
-#include "naowalk/sim/mesh_loader.hpp"
+#include "naowalk/model/mesh_loader.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 
 #include "naowalk/common/error.hpp"
 #include "stl_box.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 namespace {
 
-TEST_CASE("an STL box loads as 12 outward triangles with the scale applied", "[sim]") {
+TEST_CASE("an STL box loads as 12 outward triangles with the scale applied", "[model]") {
   const auto path = std::filesystem::temp_directory_path() / "naowalk_mesh_loader_box.stl";
   testing::WriteStlBox(path.string(), Vec3(0.1, 0.2, 0.3));
   const TriangleMesh mesh = LoadMesh(path.string(), Vec3(2.0, 1.0, 0.5));
@@ -30,13 +31,23 @@ TEST_CASE("an STL box loads as 12 outward triangles with the scale applied", "[s
     const Vec3& c = mesh.vertices[static_cast<size_t>(t[2])];
     CHECK((b - a).cross(c - a).dot((a + b + c) / 3.0) > 0.0);
   }
+  // One unit normal per vertex, on the outer side (the file's face normals, through the scale).
+  REQUIRE(mesh.normals.size() == mesh.vertices.size());
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    CHECK(mesh.normals[v].norm() == Approx(1.0).epsilon(1e-9));
+    CHECK(mesh.normals[v].dot(mesh.vertices[v]) > 0.0);
+  }
   std::filesystem::remove(path);
 }
 
-TEST_CASE("an unreadable mesh file is named in the error", "[sim]") {
+TEST_CASE("an unreadable or empty mesh file is named in the error", "[model]") {
   CHECK_THROWS_WITH(LoadMesh("/nonexistent/box.stl"),
                     Catch::Contains("mesh file '/nonexistent/box.stl' cannot be read"));
+  const auto empty = std::filesystem::temp_directory_path() / "naowalk_mesh_loader_empty.stl";
+  std::ofstream(empty) << "solid nothing\nendsolid nothing\n";
+  CHECK_THROWS_AS(LoadMesh(empty.string()), InputError);
+  std::filesystem::remove(empty);
 }
 
 }  // namespace
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

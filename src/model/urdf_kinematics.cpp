@@ -1,8 +1,8 @@
-#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 
 #include "naowalk/common/error.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 Iso3 JointTransform(const UrdfJoint& joint, double q) {
   if (!joint.IsMovable()) return joint.X_parent_joint;
@@ -59,4 +59,4 @@ Vec3 CenterOfMass(const UrdfModel& model, const std::vector<Iso3>& X_W_links) {
   return sum / mass;
 }
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

@@ -1,11 +1,11 @@
-#include "naowalk/sim/standing_pose.hpp"
+#include "naowalk/model/standing_pose.hpp"
 
 #include <cmath>
 #include <numbers>
 
 #include "naowalk/common/error.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 LegAngles StandingLegAngles(const UrdfModel& model, double torso_height) {
   RequireFinite("torso_height", torso_height);
@@ -39,4 +39,4 @@ LegAngles StandingLegAngles(const UrdfModel& model, double torso_height) {
   return q;
 }
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

@@ -1,6 +1,6 @@
 #pragma once
 // A URDF robot description read through urdfdom and checked, as plain data (the "model" of the
-// model/data split, DESIGN.md §3). Every other part of the simulator and the renderer read this,
+// model/data split of README.md, Conventions). Every other part of the simulator and the renderer read this,
 // never urdfdom itself.
 
 #include <string>
@@ -9,7 +9,7 @@
 
 #include "naowalk/common/types.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 // A visual or collision shape in its own frame (URDF conventions: a cylinder's axis is z, the box
 // is centred on the frame origin).
@@ -107,4 +107,4 @@ UrdfModel LoadUrdfModel(const std::string& path);
 UrdfModel ParseUrdfModel(const std::string& xml, const std::string& base_dir,
                          const std::string& source);
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

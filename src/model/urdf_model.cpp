@@ -1,4 +1,4 @@
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
@@ -11,7 +11,7 @@
 
 #include "naowalk/common/error.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 namespace {
 
@@ -286,4 +286,4 @@ UrdfModel LoadUrdfModel(const std::string& path) {
   return ParseUrdfModel(text.str(), base_dir.empty() ? "." : base_dir, path);
 }
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

@@ -1,10 +1,11 @@
 #pragma once
 // The only way the walk controller (paper §3.1) talks to a robot. The Bullet simulation is one
-// implementation (naowalk::sim); a real NAO backend could be another.
+// implementation (naowalk::sim::NaoSim); a real NAO backend could be another. It lives in common
+// so that both the controller and its implementations see it.
 
 #include "naowalk/common/nao_layout.hpp"
 
-namespace naowalk::control {
+namespace naowalk {
 
 class Robot {
  public:
@@ -29,4 +30,4 @@ class Robot {
   virtual void SetLegTargets(const LegAngles& targets, double speed_fraction) = 0;
 };
 
-}  // namespace naowalk::control
+}  // namespace naowalk

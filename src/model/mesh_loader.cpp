@@ -1,4 +1,4 @@
-#include "naowalk/sim/mesh_loader.hpp"
+#include "naowalk/model/mesh_loader.hpp"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -6,7 +6,7 @@
 
 #include "naowalk/common/error.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 
 namespace {
 
@@ -20,6 +20,9 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
 void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_file_parent,
              const Vec3& scale, TriangleMesh& out) {
   const Eigen::Matrix4d X_file_node = X_file_parent * ToEigen(node.mTransformation);
+  // Normals follow the inverse transpose of the linear part (node transform, then scale).
+  const Mat3 linear = scale.asDiagonal() * X_file_node.topLeftCorner<3, 3>();
+  const Mat3 normal_map = linear.inverse().transpose();
   for (unsigned int m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
     const int first = static_cast<int>(out.vertices.size());
@@ -27,6 +30,12 @@ void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_
       const aiVector3D& p = mesh.mVertices[v];
       const Eigen::Vector4d p_file = X_file_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
       out.vertices.push_back(p_file.head<3>().cwiseProduct(scale));
+      const Vec3 n = mesh.HasNormals()
+                         ? Vec3(normal_map * Vec3(mesh.mNormals[v].x, mesh.mNormals[v].y,
+                                                  mesh.mNormals[v].z))
+                         : Vec3::Zero();
+      // Degenerate faces can leave a zero normal; any unit vector keeps the lighting finite.
+      out.normals.push_back(n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ());
     }
     for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
@@ -45,8 +54,8 @@ void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_
 
 TriangleMesh LoadMesh(const std::string& path, const Vec3& scale) {
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
   }
@@ -58,4 +67,4 @@ TriangleMesh LoadMesh(const std::string& path, const Vec3& scale) {
   return mesh;
 }
 
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

@@ -1,4 +1,4 @@
-#include "naowalk/sim/urdf_kinematics.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 
 #include <catch2/catch.hpp>
 #include <numbers>
@@ -6,7 +6,7 @@
 #include "naowalk/common/error.hpp"
 #include "test_support.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 namespace {
 
 using testing::MaxAbsDiff;
@@ -15,7 +15,7 @@ Vec3 Position(const UrdfModel& model, const std::vector<Iso3>& X_W, const char* 
   return X_W[static_cast<size_t>(model.LinkIndex(link))].translation();
 }
 
-TEST_CASE("zero pose: soles and hand points at the reference's derived positions", "[sim]") {
+TEST_CASE("zero pose: soles and hand points at the reference's derived positions", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   const std::vector<double> q(model.joints.size(), 0.0);
   const std::vector<Iso3> X_T = LinkPoses(model, Iso3::Identity(), q);
@@ -29,7 +29,7 @@ TEST_CASE("zero pose: soles and hand points at the reference's derived positions
   for (const Iso3& X : X_T) CHECK(MaxAbsDiff(X.linear(), Mat3::Identity()) < 1e-15);
 }
 
-TEST_CASE("a right-angle knee swings the tibia backwards", "[sim]") {
+TEST_CASE("a right-angle knee swings the tibia backwards", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   std::vector<double> q(model.joints.size(), 0.0);
   q[static_cast<size_t>(model.JointIndex("LKneePitch"))] = std::numbers::pi / 2;
@@ -39,7 +39,7 @@ TEST_CASE("a right-angle knee swings the tibia backwards", "[sim]") {
   CHECK(MaxAbsDiff(Position(model, X_T, "l_sole"), Vec3(-0.14809, 0.05, -0.185)) < 1e-12);
 }
 
-TEST_CASE("mimic joints follow their master whatever their own entry says", "[sim]") {
+TEST_CASE("mimic joints follow their master whatever their own entry says", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   const size_t left = static_cast<size_t>(model.JointIndex("LHipYawPitch"));
   const size_t right = static_cast<size_t>(model.JointIndex("RHipYawPitch"));
@@ -55,7 +55,7 @@ TEST_CASE("mimic joints follow their master whatever their own entry says", "[si
         1e-15);
 }
 
-TEST_CASE("link poses move rigidly with the root pose", "[sim]") {
+TEST_CASE("link poses move rigidly with the root pose", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   auto rng = testing::SeededRng();
   std::vector<double> q(model.joints.size());
@@ -71,7 +71,7 @@ TEST_CASE("link poses move rigidly with the root pose", "[sim]") {
   CHECK(MaxAbsDiff(CenterOfMass(model, X_W), X_W_root * CenterOfMass(model, X_T)) < 1e-14);
 }
 
-TEST_CASE("the zero-pose CoM is the mass-weighted mean of the link CoMs", "[sim]") {
+TEST_CASE("the zero-pose CoM is the mass-weighted mean of the link CoMs", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   const std::vector<double> q(model.joints.size(), 0.0);
   const std::vector<Iso3> X_T = LinkPoses(model, Iso3::Identity(), q);
@@ -86,11 +86,11 @@ TEST_CASE("the zero-pose CoM is the mass-weighted mean of the link CoMs", "[sim]
   CHECK(std::abs(com.y()) < 1e-4);  // the V5 model is nearly symmetric
 }
 
-TEST_CASE("a wrong number of joint angles is an input error", "[sim]") {
+TEST_CASE("a wrong number of joint angles is an input error", "[model]") {
   const UrdfModel model = LoadUrdfModel("urdf/nao.urdf");
   const std::vector<double> q(3, 0.0);
   CHECK_THROWS_AS(LinkPoses(model, Iso3::Identity(), q), InputError);
 }
 
 }  // namespace
-}  // namespace naowalk::sim
+}  // namespace naowalk::model

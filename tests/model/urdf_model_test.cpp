@@ -1,4 +1,4 @@
-#include "naowalk/sim/urdf_model.hpp"
+#include "naowalk/model/urdf_model.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -10,7 +10,7 @@
 #include "naowalk/common/nao_layout.hpp"
 #include "test_support.hpp"
 
-namespace naowalk::sim {
+namespace naowalk::model {
 namespace {
 
 const char* const kNaoUrdf = "urdf/nao.urdf";
@@ -42,7 +42,7 @@ std::string ErrorOf(const std::string& xml, const std::string& base_dir = ".") {
   return "";
 }
 
-TEST_CASE("the project's NAO model has 25 DoF and the V5 mass", "[sim]") {
+TEST_CASE("the project's NAO model has 25 DoF and the V5 mass", "[model]") {
   const UrdfModel model = LoadUrdfModel(kNaoUrdf);
   CHECK(model.DegreesOfFreedom() == 25);
   // Sum of the 25 physical V5 links; the 13 frame and hand links add 2e-6 kg each.
@@ -54,7 +54,7 @@ TEST_CASE("the project's NAO model has 25 DoF and the V5 mass", "[sim]") {
   }
 }
 
-TEST_CASE("RHipYawPitch mimics LHipYawPitch one to one", "[sim]") {
+TEST_CASE("RHipYawPitch mimics LHipYawPitch one to one", "[model]") {
   const UrdfModel model = LoadUrdfModel(kNaoUrdf);
   const UrdfJoint& right = model.joints[static_cast<size_t>(model.JointIndex("RHipYawPitch"))];
   CHECK(right.mimic_of == model.JointIndex("LHipYawPitch"));
@@ -63,7 +63,7 @@ TEST_CASE("RHipYawPitch mimics LHipYawPitch one to one", "[sim]") {
   CHECK_FALSE(right.IsIndependent());
 }
 
-TEST_CASE("sole, FSR and IMU frames sit where the layout says", "[sim]") {
+TEST_CASE("sole, FSR and IMU frames sit where the layout says", "[model]") {
   const UrdfModel model = LoadUrdfModel(kNaoUrdf);
   for (const char* sole : {"l_sole", "r_sole"}) {
     const UrdfLink& link = model.links[static_cast<size_t>(model.LinkIndex(sole))];
@@ -86,7 +86,7 @@ TEST_CASE("sole, FSR and IMU frames sit where the layout says", "[sim]") {
   CHECK(model.FindLink("imu") >= 0);
 }
 
-TEST_CASE("each foot collides as a box spanning the sole outline", "[sim]") {
+TEST_CASE("each foot collides as a box spanning the sole outline", "[model]") {
   const UrdfModel model = LoadUrdfModel(kNaoUrdf);
   const SoleOutline sole;
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
@@ -106,7 +106,7 @@ TEST_CASE("each foot collides as a box spanning the sole outline", "[sim]") {
   }
 }
 
-TEST_CASE("check_urdf accepts the model when it is installed", "[sim]") {
+TEST_CASE("check_urdf accepts the model when it is installed", "[model]") {
   if (std::system("command -v check_urdf > /dev/null 2>&1") != 0) {
     WARN("check_urdf not installed (Debian liburdfdom-tools); skipped");
     return;
@@ -114,7 +114,7 @@ TEST_CASE("check_urdf accepts the model when it is installed", "[sim]") {
   CHECK(std::system("check_urdf urdf/nao.urdf > /dev/null 2>&1") == 0);
 }
 
-TEST_CASE("a small model parses into plain data", "[sim]") {
+TEST_CASE("a small model parses into plain data", "[model]") {
   const UrdfModel model = ParseUrdfModel(SmallModel(""), ".", "small");
   REQUIRE(model.links.size() == 2);
   REQUIRE(model.joints.size() == 1);
@@ -133,7 +133,7 @@ TEST_CASE("a small model parses into plain data", "[sim]") {
   CHECK(model.DegreesOfFreedom() == 1);
 }
 
-TEST_CASE("an inertial origin rotation turns the inertia into link axes", "[sim]") {
+TEST_CASE("an inertial origin rotation turns the inertia into link axes", "[model]") {
   const std::string rotated =
       "<inertial><origin xyz=\"0.1 0 0\" rpy=\"0 0 1.5707963267948966\"/><mass value=\"1\"/>"
       "<inertia ixx=\"1e-3\" iyy=\"2e-3\" izz=\"3e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
@@ -147,7 +147,7 @@ TEST_CASE("an inertial origin rotation turns the inertia into link axes", "[sim]
   CHECK(inertial.I_com(2, 2) == Approx(3e-3));
 }
 
-TEST_CASE("a missing URDF file is named in the error", "[sim]") {
+TEST_CASE("a missing URDF file is named in the error", "[model]") {
   try {
     LoadUrdfModel("no/such/robot.urdf");
     FAIL("no error");
@@ -156,16 +156,16 @@ TEST_CASE("a missing URDF file is named in the error", "[sim]") {
   }
 }
 
-TEST_CASE("malformed XML is reported as such", "[sim]") {
+TEST_CASE("malformed XML is reported as such", "[model]") {
   CHECK_THAT(ErrorOf("<robot name=\"x\"><link name=\"a\">"), Catch::Contains("malformed URDF"));
 }
 
-TEST_CASE("a link without inertia is rejected by name", "[sim]") {
+TEST_CASE("a link without inertia is rejected by name", "[model]") {
   CHECK_THAT(ErrorOf(SmallModel("", "")),
              Catch::Contains("link 'arm' has no <inertial>"));
 }
 
-TEST_CASE("a mesh file that does not exist is rejected by name", "[sim]") {
+TEST_CASE("a mesh file that does not exist is rejected by name", "[model]") {
   const std::string visual =
       "<link name=\"hand\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" iyy=\"1e-4\" "
       "izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial><collision><geometry>"
@@ -176,7 +176,7 @@ TEST_CASE("a mesh file that does not exist is rejected by name", "[sim]") {
       Catch::Contains("link 'hand' names mesh file 'meshes/hand.stl', which does not exist"));
 }
 
-TEST_CASE("a mimic naming a missing joint is rejected by name", "[sim]") {
+TEST_CASE("a mimic naming a missing joint is rejected by name", "[model]") {
   const std::string mimic =
       "<link name=\"finger\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" iyy=\"1e-4\" "
       "izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
@@ -187,7 +187,7 @@ TEST_CASE("a mimic naming a missing joint is rejected by name", "[sim]") {
              Catch::Contains("joint 'knuckle' mimics joint 'elbow', which does not exist"));
 }
 
-TEST_CASE("a negative principal moment is rejected", "[sim]") {
+TEST_CASE("a negative principal moment is rejected", "[model]") {
   const std::string bad =
       "<inertial><mass value=\"1\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"-1e-3\" ixy=\"0\" "
       "ixz=\"0\" iyz=\"0\"/></inertial>";
@@ -195,7 +195,7 @@ TEST_CASE("a negative principal moment is rejected", "[sim]") {
              Catch::Contains("link 'arm' inertia must be positive definite"));
 }
 
-TEST_CASE("names resolve to indices and unknown names are errors", "[sim]") {
+TEST_CASE("names resolve to indices and unknown names are errors", "[model]") {
   const UrdfModel model = ParseUrdfModel(SmallModel(""), ".", "small");
   CHECK(model.LinkIndex("arm") == 1);
   CHECK(model.JointIndex("shoulder") == 0);
@@ -204,4 +204,4 @@ TEST_CASE("names resolve to indices and unknown names are errors", "[sim]") {
 }
 
 }  // namespace
-}  // namespace naowalk::sim
+}  // namespace naowalk::model
