@@ -35,8 +35,4 @@ void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) 
   options.joint_row_passes = naowalk ? 1 : 2;
 }
 
-std::string SolverName(const sim::SimOptions& options) {
-  return options.reference_solver ? "bullet" : "naowalk";
-}
-
 }  // namespace naowalk::app

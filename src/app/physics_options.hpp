@@ -25,7 +25,4 @@ void AddPhysicsOptions(CLI::App& command, sim::SimOptions& options, PhysicsFlags
 //   which keeps the HipYawPitch coupling within 1e-4 rad (one pass leaves 1.5e-4 under load).
 void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options);
 
-// "naowalk" or "bullet", as --solver names the options' solver.
-std::string SolverName(const sim::SimOptions& options);
-
 }  // namespace naowalk::app

@@ -22,8 +22,8 @@
 #include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/render/camera.hpp"
 #include "naowalk/render/walk_video.hpp"
-#include "naowalk/model/standing_pose.hpp"
-#include "naowalk/model/urdf_kinematics.hpp"
+#include "naowalk/lcm_io/walk_frame_builder.hpp"
+#include "naowalk/lcm_io/walk_params_message.hpp"
 #include "naowalk/model/urdf_model.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
@@ -82,18 +82,8 @@ WalkLog ReadWalkLog(const std::string& path) {
 
 // The walk's plan from the logged parameters (paper §2).
 lipm::WalkPlan PlanOf(const naowalk::walk_params_t& p, const std::string& log) {
-  lipm::WalkParams params;
-  params.sx = p.sx;
-  params.sy = p.sy;
-  params.ts = p.ts;
-  params.td = p.td;
-  params.zc = p.zc;
-  params.zm = p.zm;
-  params.y_off = p.y_off;
-  params.g = p.g;
-  params.steps = p.steps;
   try {
-    return lipm::WalkPlan(params);
+    return lipm::WalkPlan(lcm_io::WalkParamsOf(p));
   } catch (const InputError& e) {
     throw InputError(log + ": walk_params_t: " + e.what());
   }
@@ -110,103 +100,6 @@ model::UrdfModel LoadModel(const std::string& flag, const std::string& logged) {
   }
 }
 
-// Places the robot of a log: joint angles from walk_state_t messages, the rest of the joints at
-// the neutral pose, world link poses by forward kinematics from the torso pose.
-class LoggedRobot {
- public:
-  explicit LoggedRobot(const model::UrdfModel& model)
-      : model_(model),
-        q_(model.joints.size(), 0.0),
-        torso_(model.LinkIndex("torso")),
-        soles_{model.LinkIndex("l_sole"), model.LinkIndex("r_sole")} {
-    for (const auto& [name, angle] : model::kNeutralUpperBody) {
-      const int j = model.FindJoint(name);
-      if (j >= 0) q_[static_cast<std::size_t>(j)] = angle;
-    }
-  }
-
-  // World poses of every link (UrdfModel::links order) in state's cycle.
-  void LinkPoses(const naowalk::walk_state_t& state, std::vector<Iso3>& X_W_links) {
-    RequireInput(state.num_joints == static_cast<int>(state.joint_names.size()) &&
-                     state.q_measured.size() == state.joint_names.size(),
-                 "walk_state_t q_measured count", "num_joints", state.num_joints);
-    if (state.joint_names != joint_names_) {
-      joint_names_ = state.joint_names;
-      joint_index_.clear();
-      for (const std::string& name : joint_names_) joint_index_.push_back(model_.JointIndex(name));
-    }
-    for (std::size_t i = 0; i < joint_index_.size(); ++i) {
-      RequireFinite("walk_state_t q_measured", state.q_measured[i]);
-      q_[static_cast<std::size_t>(joint_index_[i])] = state.q_measured[i];
-    }
-    model::LinkPoses(model_, Iso3::Identity(), q_, X_W_links);
-    // Poses relative to the root so far; the root is then placed so the torso is at X_W_torso.
-    const Iso3 X_W_root = TorsoPose(state) * X_W_links[static_cast<std::size_t>(torso_)].inverse();
-    for (Iso3& X : X_W_links) X = X_W_root * X;
-  }
-
-  // The world pose of a foot's sole frame among link poses X_W_links.
-  const Iso3& Sole(const std::vector<Iso3>& X_W_links, Foot foot) const {
-    return X_W_links[static_cast<std::size_t>(soles_[foot == Foot::kLeft ? 0 : 1])];
-  }
-
- private:
-  // The logged torso pose in the world (p_W_torso, q_W_torso as w, x, y, z).
-  static Iso3 TorsoPose(const naowalk::walk_state_t& state) {
-    for (const double v : state.p_W_torso) RequireFinite("walk_state_t p_W_torso", v);
-    for (const double v : state.q_W_torso) RequireFinite("walk_state_t q_W_torso", v);
-    const Quat q(state.q_W_torso[0], state.q_W_torso[1], state.q_W_torso[2], state.q_W_torso[3]);
-    RequireInput(q.norm() > 0.5 && q.norm() < 1.5, "walk_state_t q_W_torso norm", "about 1",
-                 q.norm());
-    Iso3 X_W_torso = Iso3::Identity();
-    X_W_torso.linear() = q.normalized().toRotationMatrix();
-    X_W_torso.translation() = Vec3(state.p_W_torso[0], state.p_W_torso[1], state.p_W_torso[2]);
-    return X_W_torso;
-  }
-
-  const model::UrdfModel& model_;
-  std::vector<double> q_;  // rad, one per model joint
-  int torso_;
-  std::array<int, 2> soles_;
-  std::vector<std::string> joint_names_;  // the names of the last message
-  std::vector<int> joint_index_;          // model joint of each of them
-};
-
-// The foot of a logged FOOT_* value (walk_state_t and stability_t share them).
-Foot FootOf(std::int8_t foot) {
-  return foot == naowalk::walk_state_t::FOOT_RIGHT ? Foot::kRight : Foot::kLeft;
-}
-
-// The plan's world frame placed on the floor under the robot's first logged stance: the origin
-// at the midpoint of the two soles, x along their mean heading. The plan starts there (its two
-// start soles at (0, +-sy)), so the footprints show where the open-loop walk puts the feet.
-Iso3 PlanFrame(const Iso3& X_W_lsole, const Iso3& X_W_rsole) {
-  const Vec3 heading = X_W_lsole.linear().col(0) + X_W_rsole.linear().col(0);
-  Iso3 X_W_plan = Iso3::Identity();
-  X_W_plan.linear() =
-      Eigen::AngleAxisd(std::atan2(heading.y(), heading.x()), Vec3::UnitZ()).toRotationMatrix();
-  const Vec3 mid = 0.5 * (X_W_lsole.translation() + X_W_rsole.translation());
-  X_W_plan.translation() = Vec3(mid.x(), mid.y(), 0.0);
-  return X_W_plan;
-}
-
-// The stability overlay of one cycle; none when the cycle was not measured.
-std::optional<render::FrameStability> StabilityOf(const naowalk::stability_t& s,
-                                                  const LoggedRobot& robot,
-                                                  const std::vector<Iso3>& X_W_links) {
-  if (s.status == naowalk::stability_t::STATUS_NOT_MEASURED) return std::nullopt;
-  render::FrameStability frame;
-  frame.X_W_S = robot.Sole(X_W_links, FootOf(s.support_foot));
-  for (const std::vector<double>& v : s.aos_S) frame.aos_S.emplace_back(v[0], v[1]);
-  if (s.status != naowalk::stability_t::STATUS_NO_CONTACT) {
-    frame.cop_S = Vec2(s.cop_S[0], s.cop_S[1]);
-  }
-  frame.margin = s.margin;
-  frame.cop_gt_S = Vec2(s.cop_gt_S[0], s.cop_gt_S[1]);
-  frame.margin_gt = s.margin_gt;
-  return frame;
-}
-
 void RunRender(const RenderCommandOptions& options) {
   if (!options.video.Wanted()) {
     throw InputError("render needs an output: --video FILE.mp4 and/or --frames DIR");
@@ -214,7 +107,6 @@ void RunRender(const RenderCommandOptions& options) {
   const WalkLog walk = ReadWalkLog(options.log);
   const lipm::WalkPlan plan = PlanOf(walk.params, options.log);
   const model::UrdfModel model = LoadModel(options.urdf, walk.params.urdf);
-  LoggedRobot robot(model);
 
   const double period = std::isfinite(walk.params.control_period) && walk.params.control_period > 0.0
                             ? walk.params.control_period
@@ -222,31 +114,13 @@ void RunRender(const RenderCommandOptions& options) {
   const render::WalkVideoOptions video_options = ToWalkVideoOptions(options.video, period);
   const std::unique_ptr<render::WalkVideo> video = OpenWalkVideo(video_options);
 
-  std::vector<Iso3> X_W_links;
-  robot.LinkPoses(walk.states.front(), X_W_links);
-  const Iso3 X_W_plan =
-      PlanFrame(robot.Sole(X_W_links, Foot::kLeft), robot.Sole(X_W_links, Foot::kRight));
-  std::vector<render::PlannedFootprint> footprints;
-  for (const lipm::Footstep& step : plan.Footsteps()) {
-    footprints.push_back({step.foot, X_W_plan * Eigen::Translation3d(step.p_W)});
-  }
-
+  lcm_io::WalkFrameBuilder frames(model, plan);
   for (const naowalk::walk_state_t& state : walk.states) {
-    const double t = 1e-6 * static_cast<double>(state.utime);
-    if (video->FramesDue(t) == 0) continue;
-    robot.LinkPoses(state, X_W_links);
-    render::WalkFrame frame;
-    frame.t = t;
-    frame.step = state.step;
-    frame.step_count = plan.StepCount();
-    frame.support = FootOf(state.support_foot);
-    frame.p_W_torso = X_W_links[static_cast<std::size_t>(model.LinkIndex("torso"))].translation();
-    frame.footprints = footprints;
+    if (video->FramesDue(1e-6 * static_cast<double>(state.utime)) == 0) continue;
     const auto found = walk.stability_by_utime.find(state.utime);
-    if (found != walk.stability_by_utime.end()) {
-      frame.stability = StabilityOf(found->second, robot, X_W_links);
-    }
-    video->AddFrame(model, X_W_links, frame);
+    const render::WalkFrame& frame = frames.Build(
+        state, found == walk.stability_by_utime.end() ? nullptr : &found->second);
+    video->AddFrame(model, frames.LinkPoses(), frame);
   }
   video->Close();
   const double duration = 1e-6 * static_cast<double>(walk.states.back().utime -

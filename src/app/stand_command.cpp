@@ -85,7 +85,7 @@ void WriteJson(const std::string& path, const StandSummary& s, const sim::SimOpt
   out << "{\n"
       << "  \"duration_s\": " << s.duration_s << ",\n"
       << "  \"dt_s\": " << o.dt << ",\n"
-      << "  \"solver\": \"" << SolverName(o) << "\",\n"
+      << "  \"solver\": \"" << sim::SolverName(o) << "\",\n"
       << "  \"solver_iterations\": " << o.solver_iterations << ",\n"
       << "  \"friction\": " << o.friction << ",\n"
       << "  \"self_collision\": " << (o.self_collision ? "true" : "false") << ",\n"
@@ -119,7 +119,7 @@ void RegisterStandCommand(CLI::App& root, int& exit_code) {
     const std::string json = (std::filesystem::path(settings->out) / "stand.json").string();
     WriteJson(json, s, options);
     std::printf("stand: %.3f s simulated, %.3g ms steps, %s solver, %d iterations, friction %.3g\n",
-                s.duration_s, options.dt * 1e3, SolverName(options).c_str(),
+                s.duration_s, options.dt * 1e3, sim::SolverName(options).c_str(),
                 options.solver_iterations, options.friction);
     std::printf("fell: %s\n", s.fell ? "yes" : "no");
     std::printf("torso drift: %.3f mm\n", s.torso_drift_m * 1e3);

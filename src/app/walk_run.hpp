@@ -1,18 +1,25 @@
 #pragma once
-// One simulated walk: the NAO stands in pose B, the 50 Hz controller walks the plan,
-// every cycle goes out over LCM (log file, and live when asked) and optionally into a video;
-// the walk ends after the plan (then holds pose B), at a fall, or at SIGINT.
+// One simulated walk: the NAO stands in pose B, the 50 Hz controller walks the plan, every cycle
+// goes out over LCM (log file, and live when asked) and optionally into a video; the walk ends
+// after the plan (then holds pose B), at a fall, or at SIGINT.
 
 #include <csignal>
 #include <optional>
 #include <string>
 
+#include "naowalk/control/controller_options.hpp"
+#include "naowalk/lipm/walk_params.hpp"
 #include "naowalk/render/walk_video.hpp"
 #include "naowalk/sim/nao_sim.hpp"
-#include "walk_messages.hpp"
 #include "walk_summary.hpp"
 
 namespace naowalk::app {
+
+// The plan and the controller of a run (the simulation's settings are sim::SimOptions).
+struct RunSettings {
+  lipm::WalkParams walk;
+  control::ControllerOptions controller;
+};
 
 struct WalkOutputs {
   std::string log_path = "out/walk.lcmlog";  // LCM event log, simulated-time stamps

@@ -1,6 +1,7 @@
 #include "naowalk/control/walk_controller.hpp"
 
 #include <chrono>
+#include <limits>
 
 #include "naowalk/control/pose_targets.hpp"
 
@@ -10,16 +11,17 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The stability of a cycle that did not measure: no force, nothing on the ground, zeros.
+// The stability of a cycle that did not measure: no CoP and no margin (NaN, as for kNoForce), no
+// force, nothing on the ground, an empty hull.
 stability::StabilityResult MakeUnmeasured() {
   stability::StabilityResult result{};
-  result.status = stability::MarginStatus::kNoForce;
-  result.cop_S.setZero();
+  result.status = stability::MarginStatus::kNotMeasured;
+  result.cop_S.setConstant(std::numeric_limits<double>::quiet_NaN());
   result.total_force_N = 0.0;
-  result.margin_m = 0.0;
+  result.margin_m = std::numeric_limits<double>::quiet_NaN();
   result.on_ground.fill(false);
   result.hull_size = 0;
-  result.hull_S.fill(Vec2::Zero());
+  result.hull_S.fill(Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
   return result;
 }
 
@@ -63,8 +65,7 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
   const Clock::time_point solved = Clock::now();
 
   r.measured_fk = kinematics::FootToFootFk(r.sample.support, r.q_measured);
-  r.measured = options_.measure;
-  if (r.measured) {
+  if (options_.measure) {
     // Algorithms 4 and 5: the moving foot's sensors placed by forward kinematics (§4.3).
     const Iso3 X_S_swing = options_.angles == AngleSource::kReference
                                ? kinematics::FootToFootFk(r.sample.support, r.q_warm).X_S_swing

@@ -9,25 +9,49 @@ WalkStatistics::WalkStatistics(int expected_cycles) {
   cycle_us.reserve(static_cast<std::size_t>(std::max(expected_cycles, 0)));
 }
 
-void WalkStatistics::Add(bool margin_valid, double margin_m, bool truth_valid, double margin_gt_m,
-                         bool ik_ok, int ik_iterations, double cycle_us_value,
-                         const LegAngles& q_reference, const LegAngles& q_measured) {
+void WalkStatistics::Add(const CycleRecord& record, const CycleTruth& truth) {
   ++cycles;
-  if (margin_valid) {
+  const bool measured = record.stability.status == stability::MarginStatus::kOk;
+  if (measured) {
+    const double margin_m = record.stability.margin_m;
     margin_min_m = measured_cycles == 0 ? margin_m : std::min(margin_min_m, margin_m);
     margin_sum_m += margin_m;
     if (margin_m > 0.0) ++positive_margin_cycles;
     ++measured_cycles;
   }
-  if (truth_valid) {
-    margin_gt_min_m = truth_cycles == 0 ? margin_gt_m : std::min(margin_gt_min_m, margin_gt_m);
-    margin_gt_sum_m += margin_gt_m;
+  if (truth.margin_valid) {
+    margin_gt_min_m = truth_cycles == 0 ? truth.margin_m : std::min(margin_gt_min_m, truth.margin_m);
+    margin_gt_sum_m += truth.margin_m;
     ++truth_cycles;
   }
-  if (!ik_ok) ++ik_failures;
-  ik_iterations_sum += ik_iterations;
-  cycle_us.push_back(cycle_us_value);
-  tracking_sq_sum += (q_reference - q_measured).cwiseAbs2();
+  if (measured && truth.cop_valid) {
+    const double error = (record.stability.cop_S - truth.cop_S).norm();
+    cop_error_sum_m += error;
+    ++cop_error_cycles;
+    if (record.sample.phase != lipm::Phase::kSingleSupport) {
+      cop_error_double_support_sum_m += error;
+      ++cop_error_double_support_cycles;
+    }
+  }
+  if (!record.ik_ok) ++ik_failures;
+  ik_iterations_sum += record.ik.iterations;
+  cycle_us.push_back(record.timing.cycle_us);
+  tracking_sq_sum += (record.q_warm - record.q_measured).cwiseAbs2();
+  const Vec3 torso_error = record.desired.X_S_torso.translation() - truth.p_S_torso;
+  const Vec3 swing_error = record.desired.X_S_swing.translation() - truth.p_S_swing;
+  torso_tracking_sq_sum += torso_error.squaredNorm();
+  swing_tracking_sq_sum += swing_error.squaredNorm();
+  swing_tracking_max_m = std::max(swing_tracking_max_m, swing_error.norm());
+}
+
+double WalkStatistics::CopErrorMean() const {
+  return cop_error_cycles == 0 ? 0.0 : cop_error_sum_m / cop_error_cycles;
+}
+
+double WalkStatistics::CopErrorDoubleSupportMean() const {
+  return cop_error_double_support_cycles == 0
+             ? 0.0
+             : cop_error_double_support_sum_m / cop_error_double_support_cycles;
 }
 
 double WalkStatistics::MarginMean() const {
@@ -55,19 +79,12 @@ double WalkStatistics::CycleUsQuantile(double q) const {
   return sorted[std::min(index, sorted.size() - 1)];
 }
 
-void WalkStatistics::AddPoseTracking(const Vec3& torso_error, const Vec3& swing_error) {
-  ++pose_cycles;
-  torso_tracking_sq_sum += torso_error.squaredNorm();
-  swing_tracking_sq_sum += swing_error.squaredNorm();
-  swing_tracking_max_m = std::max(swing_tracking_max_m, swing_error.norm());
-}
-
 double WalkStatistics::TorsoTrackingRms() const {
-  return pose_cycles == 0 ? 0.0 : std::sqrt(torso_tracking_sq_sum / pose_cycles);
+  return cycles == 0 ? 0.0 : std::sqrt(torso_tracking_sq_sum / cycles);
 }
 
 double WalkStatistics::SwingTrackingRms() const {
-  return pose_cycles == 0 ? 0.0 : std::sqrt(swing_tracking_sq_sum / pose_cycles);
+  return cycles == 0 ? 0.0 : std::sqrt(swing_tracking_sq_sum / cycles);
 }
 
 LegAngles WalkStatistics::TrackingRms() const {

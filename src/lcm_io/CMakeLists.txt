@@ -70,11 +70,18 @@ target_include_directories(naowalk_lcmtypes SYSTEM INTERFACE ${NAOWALK_LCMTYPES_
 target_link_libraries(naowalk_lcmtypes INTERFACE PkgConfig::lcm)
 add_dependencies(naowalk_lcmtypes naowalk_lcmtypes_cpp)
 
+# Besides the transport (publishers, the log reader), lcm_io owns every translation between the
+# project's structs and the LCM types, so it sits above the modules whose structs it translates.
 naowalk_module(lcm_io
   SOURCES
+    cycle_messages.cpp
     fan_out_publisher.cpp
     lcm_publisher.cpp
     log_file_publisher.cpp
     log_reader.cpp
     memory_publisher.cpp
-  PUBLIC naowalk_common naowalk_lcmtypes)
+    walk_frame_builder.cpp
+    walk_params_message.cpp
+  PUBLIC naowalk_common naowalk_lipm naowalk_ik naowalk_stability naowalk_control naowalk_model
+         naowalk_sim naowalk_render naowalk_lcmtypes)
+target_compile_definitions(naowalk_lcm_io PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")

@@ -347,4 +347,8 @@ std::vector<LinkPose> NaoSim::LinkPoses() const {
 const model::UrdfModel& NaoSim::Model() const { return impl_->model; }
 const BulletWorld& NaoSim::World() const { return impl_->world; }
 
+std::string SolverName(const SimOptions& options) {
+  return options.reference_solver ? "bullet" : "naowalk";
+}
+
 }  // namespace naowalk::sim

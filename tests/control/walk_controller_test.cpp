@@ -162,7 +162,7 @@ TEST_CASE("WalkController on NaoSim: sensors placed by the chosen angles, measur
     const Foot support = ref.sample.support;
 
     // kReference: the moving foot's sensors placed by FK of the reference (warm-start) angles.
-    REQUIRE(ref.measured);
+    REQUIRE(ref.stability.status != naowalk::stability::MarginStatus::kNotMeasured);
     const auto from_reference = stability::SensorPositions(
         support, kinematics::FootToFootFk(support, ref.q_warm).X_S_swing);
     for (int i = 0; i < kFsrCount; ++i) {
@@ -178,7 +178,7 @@ TEST_CASE("WalkController on NaoSim: sensors placed by the chosen angles, measur
     REQUIRE(SameNumber(ref.stability.cop_S.y(), expected.cop_S.y()));
 
     // kSensor: by FK of the measured angles.
-    REQUIRE(sen.measured);
+    REQUIRE(sen.stability.status != naowalk::stability::MarginStatus::kNotMeasured);
     const auto from_measured = stability::SensorPositions(
         support, kinematics::FootToFootFk(support, sen.q_measured).X_S_swing);
     const auto from_reference_here = stability::SensorPositions(
@@ -190,14 +190,14 @@ TEST_CASE("WalkController on NaoSim: sensors placed by the chosen angles, measur
           reference_vs_measured_m, (sen.sensor_positions_S[u] - from_reference_here[u]).norm());
     }
 
-    // measure = false: no FSR read, no area of support, no margin: all zeros, status kNoForce.
-    REQUIRE_FALSE(none.measured);
+    // measure = false: no FSR read, no area of support, no CoP and no margin (NaN), status
+    // kNotMeasured.
+    REQUIRE(none.stability.status == naowalk::stability::MarginStatus::kNotMeasured);
     REQUIRE(none.fsr.isZero(0.0));
     REQUIRE(none.stability.hull_size == 0);
     REQUIRE(none.stability.total_force_N == 0.0);
-    REQUIRE(none.stability.status == naowalk::stability::MarginStatus::kNoForce);
-    REQUIRE(none.stability.cop_S.isZero(0.0));
-    REQUIRE(none.stability.margin_m == 0.0);
+    REQUIRE(none.stability.cop_S.array().isNaN().all());
+    REQUIRE(std::isnan(none.stability.margin_m));
     for (const auto& p : none.sensor_positions_S) REQUIRE(p.isZero(0.0));
 
     // The measurement does not feed back: the same robot gets the same commands.

@@ -301,3 +301,16 @@ TEST_CASE("link poses for rendering name every URDF link", "[sim]") {
 
 }  // namespace
 }  // namespace naowalk::sim
+
+namespace naowalk::sim {
+namespace {
+
+TEST_CASE("the solver's name is the one --solver takes", "[sim]") {
+  SimOptions options;
+  CHECK(SolverName(options) == "naowalk");
+  options.reference_solver = true;
+  CHECK(SolverName(options) == "bullet");
+}
+
+}  // namespace
+}  // namespace naowalk::sim

@@ -31,10 +31,10 @@ struct CycleRecord {
   PoseErrors ik_errors;                       // FK of the solution vs p_d
   bool ik_ok = false;                         // solution within ControllerOptions::accept: sent
   kinematics::FootToFootPoses measured_fk;    // FK of q_measured: torso and swing as measured
-  bool measured = false;                      // stability below was computed this cycle
   FsrForces fsr = FsrForces::Zero();          // N
   std::array<Vec3, kFsrCount> sensor_positions_S{};  // sensors placed by FK (Algorithm 4), m
-  stability::StabilityResult stability{};     // CoP, AoS, margin (support-sole frame)
+  // CoP, AoS, margin (support-sole frame); status kNotMeasured when measuring is off.
+  stability::StabilityResult stability{};
   CycleTiming timing;
   int ik_failures = 0;                        // failed solves so far in this walk
 };

@@ -46,6 +46,10 @@ struct SimOptions {
   double leg_target_spread_s = 0.02;
 };
 
+// "naowalk" (RobotConstraintSolver) or "bullet" (Bullet's own), as `--solver` names the contact
+// solver of options.
+std::string SolverName(const SimOptions& options);
+
 // A link's world pose, for drawing.
 struct LinkPose {
   std::string name;

@@ -22,6 +22,7 @@ struct MeasureOptions {
 
 // What the margin means for one measurement.
 enum class MarginStatus {
+  kNotMeasured,        // no measurement was made (switched off): every other field is empty
   kOk,                 // hull of >= 3 vertices; margin_m is the signed distance to its boundary
   kNoForce,            // the CoP's total force is 0 (robot in the air): cop_S, margin_m are NaN
   kDegenerateSupport,  // force, but fewer than 3 non-collinear sensors on the ground: see margin_m
@@ -29,7 +30,7 @@ enum class MarginStatus {
 
 // One stability measurement, in the support-sole frame S.
 struct StabilityResult {
-  MarginStatus status;
+  MarginStatus status = MarginStatus::kNotMeasured;
   Vec2 cop_S;            // CoP of eq. 82 projected on the ground plane (x, y), m; NaN for kNoForce
   double total_force_N;  // sum of the forces that entered eq. 82 (only on-ground ones if filtered)
   // Signed stability margin, m: kOk: CoP to the nearest hull edge, + inside, 0 on the edge,

@@ -1,11 +1,9 @@
-#include "walk_messages.hpp"
+#include "naowalk/lcm_io/cycle_messages.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "physics_options.hpp"
-
-namespace naowalk::app {
+namespace naowalk::lcm_io {
 
 namespace {
 
@@ -39,52 +37,27 @@ std::int8_t StepKind(int step, int steps) {
   return naowalk::walk_state_t::STEP_NORMAL;
 }
 
-std::int8_t StabilityStatus(const stability::StabilityResult& result) {
-  if (result.status == stability::MarginStatus::kNoForce) return naowalk::stability_t::STATUS_NO_CONTACT;
-  return result.margin_m > 0.0 ? naowalk::stability_t::STATUS_STABLE
-                               : naowalk::stability_t::STATUS_UNSTABLE;
-}
-
 }  // namespace
 
 std::int64_t ToUtime(double t_s) { return std::llround(t_s * 1e6); }
 
-void FillParams(const RunSettings& run, const sim::SimOptions& sim, std::int64_t utime,
-                naowalk::walk_params_t& msg) {
-  msg.utime = utime;
-  msg.sx = run.walk.sx;
-  msg.sy = run.walk.sy;
-  msg.ts = run.walk.ts;
-  msg.td = run.walk.td;
-  msg.zc = run.walk.zc;
-  msg.zm = run.walk.zm;
-  msg.y_off = run.walk.y_off;
-  msg.g = run.walk.g;
-  msg.steps = run.walk.steps;
-  msg.control_period = run.controller.cycle_s;
-  msg.dt = sim.dt;
-  msg.ik_method = ik::ToString(run.controller.ik_method);
-  msg.ik_joint_limits = run.controller.ik.respect_joint_limits;
-  msg.speed_fraction = run.controller.speed_fraction;
-  msg.measure = run.controller.measure;
-  msg.z_eps = run.controller.stability.z_eps;
-  msg.angles_source =
-      run.controller.angles == control::AngleSource::kReference ? "reference" : "sensor";
-  msg.fsr_filter = run.controller.stability.filter_off_ground;
-  msg.fsr_noise = sim.fsr_noise.sigma;
-  msg.fsr_range = sim.fsr_range_max;
-  msg.encoders = sim.quantise_encoders ? "quantised" : "exact";
-  msg.seed = static_cast<std::int64_t>(sim.seed);
-  msg.solver = SolverName(sim);
-  msg.solver_iterations = sim.solver_iterations;
-  msg.friction = sim.friction;
-  msg.self_collision = sim.self_collision;
-  msg.urdf = sim.urdf_path;
-  msg.version = NAOWALK_VERSION;
+std::int8_t StatusOf(const stability::StabilityResult& result) {
+  switch (result.status) {
+    case stability::MarginStatus::kNotMeasured:
+      return naowalk::stability_t::STATUS_NOT_MEASURED;
+    case stability::MarginStatus::kNoForce:
+      return naowalk::stability_t::STATUS_NO_CONTACT;
+    case stability::MarginStatus::kDegenerateSupport:
+      return naowalk::stability_t::STATUS_DEGENERATE_SUPPORT;
+    case stability::MarginStatus::kOk:
+      break;
+  }
+  return result.margin_m > 0.0 ? naowalk::stability_t::STATUS_STABLE
+                               : naowalk::stability_t::STATUS_UNSTABLE;
 }
 
 void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
-               const CycleTruth& truth, std::int64_t utime, naowalk::walk_state_t& msg) {
+               const control::CycleTruth& truth, std::int64_t utime, naowalk::walk_state_t& msg) {
   const lipm::WalkSample& sample = record.sample;
   msg.utime = utime;
   msg.step = sample.step;
@@ -112,7 +85,7 @@ void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
   msg.ik_failures = record.ik_failures;
 }
 
-void FillStability(const control::CycleRecord& record, const CycleTruth& truth,
+void FillStability(const control::CycleRecord& record, const control::CycleTruth& truth,
                    std::int64_t utime, naowalk::stability_t& msg) {
   const stability::StabilityResult& s = record.stability;
   msg.utime = utime;
@@ -122,8 +95,8 @@ void FillStability(const control::CycleRecord& record, const CycleTruth& truth,
   msg.zmp_S[0] = truth.zmp_S.x();
   msg.zmp_S[1] = truth.zmp_S.y();
   msg.margin_gt = truth.margin_m;
-  if (!record.measured) {
-    msg.status = naowalk::stability_t::STATUS_NOT_MEASURED;
+  msg.status = StatusOf(s);
+  if (s.status == stability::MarginStatus::kNotMeasured) {
     std::fill(std::begin(msg.fsr), std::end(msg.fsr), 0.0);
     std::fill(std::begin(msg.fsr_on_ground), std::end(msg.fsr_on_ground), 0);
     for (auto& p : msg.fsr_S) std::fill(std::begin(p), std::end(p), 0.0);
@@ -133,7 +106,6 @@ void FillStability(const control::CycleRecord& record, const CycleTruth& truth,
     msg.margin = 0.0;
     return;
   }
-  msg.status = StabilityStatus(s);
   for (int i = 0; i < kFsrCount; ++i) {
     msg.fsr[i] = record.fsr[i];
     msg.fsr_on_ground[i] = s.on_ground[i] ? 1 : 0;
@@ -185,4 +157,4 @@ void FillTruth(const sim::GroundTruth& truth, std::int64_t utime, naowalk::sim_t
   Copy(truth.imu.specific_force_imu, msg.specific_force_imu);
 }
 
-}  // namespace naowalk::app
+}  // namespace naowalk::lcm_io

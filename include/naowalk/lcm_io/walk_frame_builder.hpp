@@ -1,0 +1,56 @@
+#pragma once
+// The one way a walk cycle becomes a picture: from its walk_state_t and stability_t messages to
+// the robot's link poses and a render::WalkFrame. The live video of `naowalk walk` and the
+// re-render of `naowalk render` both draw through it, so the two show the same frames.
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "naowalk/lipm/walk_plan.hpp"
+#include "naowalk/model/urdf_model.hpp"
+#include "naowalk/render/walk_frame.hpp"
+#include "naowalk/stability_t.hpp"
+#include "naowalk/walk_state_t.hpp"
+
+namespace naowalk::lcm_io {
+
+// The plan's world frame placed on the floor under a stance: the origin at the midpoint of the
+// two soles, x along their mean heading. The plan starts there (its start soles at (0, +-sy)), so
+// footprints drawn in it show where the open-loop walk meant to put the feet.
+Iso3 PlanFrame(const Iso3& X_W_lsole, const Iso3& X_W_rsole);
+
+class WalkFrameBuilder {
+ public:
+  // model must have the links torso, l_sole and r_sole (InputError otherwise); both are kept by
+  // reference.
+  WalkFrameBuilder(const model::UrdfModel& model, const lipm::WalkPlan& plan);
+
+  // The frame of one cycle: the robot placed by state's measured leg angles and torso pose, the
+  // joints that are not legs at model::kNeutralUpperBody; the stability overlay from stability
+  // (none when it is null or STATUS_NOT_MEASURED). The first call fixes the plan frame (and so
+  // the footprints) under that cycle's stance. InputError for a state whose joint names are not
+  // the model's, or a non-finite angle or pose.
+  const render::WalkFrame& Build(const naowalk::walk_state_t& state,
+                                 const naowalk::stability_t* stability);
+
+  // World poses of every model link (UrdfModel::links order) of the last Build.
+  std::span<const Iso3> LinkPoses() const { return X_W_links_; }
+
+ private:
+  void PlaceRobot(const naowalk::walk_state_t& state);
+
+  const model::UrdfModel& model_;
+  const lipm::WalkPlan& plan_;
+  int torso_;
+  std::array<int, 2> soles_;               // by Foot
+  std::vector<double> q_;                  // rad, one per model joint
+  std::vector<std::string> joint_names_;   // the names of the last state message
+  std::vector<int> joint_index_;           // model joint of each of them
+  std::vector<Iso3> X_W_links_;
+  std::vector<render::PlannedFootprint> footprints_;  // empty until the first Build
+  render::WalkFrame frame_;
+};
+
+}  // namespace naowalk::lcm_io

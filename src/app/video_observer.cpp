@@ -1,0 +1,22 @@
+#include "video_observer.hpp"
+
+#include "naowalk/lcm_io/cycle_messages.hpp"
+#include "video_options.hpp"
+
+namespace naowalk::app {
+
+VideoObserver::VideoObserver(const render::WalkVideoOptions& options,
+                             const model::UrdfModel& model, const lipm::WalkPlan& plan)
+    : model_(model), plan_(plan), video_(OpenWalkVideo(options)), frames_(model, plan) {}
+
+void VideoObserver::OnCycle(const WalkCycle& cycle) {
+  if (video_->FramesDue(1e-6 * static_cast<double>(cycle.utime)) == 0) return;
+  lcm_io::FillState(cycle.record, plan_, cycle.truth_S, cycle.utime, state_);
+  lcm_io::FillStability(cycle.record, cycle.truth_S, cycle.utime, stability_);
+  const render::WalkFrame& frame = frames_.Build(state_, &stability_);
+  video_->AddFrame(model_, frames_.LinkPoses(), frame);
+}
+
+void VideoObserver::OnWalkEnd() { video_->Close(); }
+
+}  // namespace naowalk::app
