@@ -8,8 +8,10 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -40,6 +42,12 @@ std::string ReadText(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE(in.good());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // Runs naowalk with args (from the source folder, where urdf/ is), capturing stdout and stderr;
@@ -441,6 +449,19 @@ TEST_CASE("Video errors: a missing ffmpeg or an unwritable path is one clear lin
     frames += entry.path().extension() == ".png" ? 1 : 0;
   }
   CHECK(frames == 31);
+  // The live video and `naowalk render` of its log draw through one frame builder: the same
+  // camera and size give the same pictures, byte for byte.
+  const Run rerendered = Naowalk(
+      dir, "render --log '" + dir.File("walk.lcmlog") + "' --camera side --width 320 --height 240 "
+           "--fps 10 --fov 50 --frames '" + dir.File("rerendered") + "'");
+  INFO(rerendered.err);
+  REQUIRE(rerendered.exit_code == 0);
+  for (int k = 0; k < frames; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "/frame_%06d.png", k);
+    INFO(name);
+    CHECK(ReadBytes(dir.File("frames") + name) == ReadBytes(dir.File("rerendered") + name));
+  }
 }
 
 TEST_CASE("--config reads flags from TOML; flags on the command line win", "[walk]") {

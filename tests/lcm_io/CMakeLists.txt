@@ -1,11 +1,14 @@
 naowalk_module_test(lcm_io
   SOURCES
+    cycle_messages_test.cpp
     fan_out_publisher_test.cpp
     lcm_publisher_test.cpp
     log_file_publisher_test.cpp
     log_reader_test.cpp
     memory_publisher_test.cpp
     publisher_test.cpp
+    walk_frame_builder_test.cpp
+    walk_params_message_test.cpp
   DEPS naowalk_lcm_io)
 
 # The generated Python package and Java jar, checked on a log written by the C++ side.
