@@ -19,6 +19,18 @@
 // that step; the joint rows' responses still come from the mass matrix (the same vectors).
 // Without a robot (SetRobot not called) it is exactly btMultiBodyConstraintSolver: the reference
 // the tests compare with.
+//
+// What it depends on in Bullet, beyond the public API: the protected members of
+// btMultiBodyConstraintSolver and btSequentialImpulseConstraintSolver it reads and writes
+// (m_data and its Jacobian and delta-velocity arrays, the row arrays m_multiBody*Constraints,
+// m_tmpMultiBodyConstraints, m_tmpSolverBodyPool, m_fixedBodyId), the layout of
+// btMultiBodySolverConstraint rows (m_jacAindex, m_deltaVelAindex, m_appliedImpulse, friction
+// index), the order in which Bullet's convertContacts and solveGroupCacheFriendlyIterations treat
+// them, and the contact point fields it tests (m_contactPointFlags, rolling and spinning
+// friction). None of this is stable across Bullet releases, so src/sim/CMakeLists.txt accepts
+// only the verified release, and tests/sim/robot_constraint_solver_test.cpp (the same world
+// stepped by this solver and by Bullet's in the same row order, asserted to agree within 1e-9 rad)
+// is the gate for another one.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
