@@ -92,8 +92,8 @@ void PrintInfo(const std::string& urdf_path) {
   std::printf("URDF vs DH leg model (sole poses, %d random leg poses): max %.3g m, %.3g rad\n",
               dh.poses, dh.position, dh.angle);
 
-  std::printf("\n%-16s %-10s %-13s %-13s %9s %9s %9s  %s\n", "joint", "type", "parent",
-              "child", "lower deg", "upper deg", "vmax r/s", "effort N m / mimic of");
+  std::printf("\n%-16s %-10s %-13s %-13s %9s %9s %9s  %s\n", "joint", "type", "parent", "child",
+              "lower deg", "upper deg", "vmax r/s", "effort N m / mimic of");
   for (const auto& joint : model.joints) {
     if (!joint.IsMovable()) continue;
     const std::string& parent = model.links[static_cast<size_t>(joint.parent_link)].name;
@@ -110,8 +110,8 @@ void PrintInfo(const std::string& urdf_path) {
   std::printf("\n%-28s %10s  %s\n", "link", "mass kg", "CoM in link frame m");
   for (const auto& link : model.links) {
     const Vec3& c = link.inertial.p_link_com;
-    std::printf("%-28s %10.6f  (%.5f, %.5f, %.5f)\n", link.name.c_str(), link.inertial.mass,
-                c.x(), c.y(), c.z());
+    std::printf("%-28s %10.6f  (%.5f, %.5f, %.5f)\n", link.name.c_str(), link.inertial.mass, c.x(),
+                c.y(), c.z());
   }
 }
 

@@ -22,7 +22,8 @@ void AddPhysicsOptions(CLI::App& cmd, sim::SimOptions& options, PhysicsFlags& fl
 
 void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) {
   RequireFinite("--dt", options.dt);
-  RequireInput(options.dt >= 1e-4 && options.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s", options.dt);
+  RequireInput(options.dt >= 1e-4 && options.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s",
+               options.dt);
   RequireInput(options.solver_iterations >= 1 && options.solver_iterations <= 1000,
                "--solver-iterations", "in [1, 1000]", options.solver_iterations);
   RequireFinite("--friction", options.friction);

@@ -15,7 +15,8 @@ struct PhysicsFlags {
   std::string self_collision = "on";
 };
 
-// Adds --dt --solver --solver-iterations --friction --self-collision, bound to options and flags (defaults shown).
+// Adds --dt --solver --solver-iterations --friction --self-collision, bound to options and flags
+// (defaults shown).
 void AddPhysicsOptions(CLI::App& command, sim::SimOptions& options, PhysicsFlags& flags);
 
 // Checks the values (InputError naming the flag and its range) and applies the solver choice:

@@ -19,12 +19,12 @@
 #include "naowalk/common/error.hpp"
 #include "naowalk/lcm_io/channels.hpp"
 #include "naowalk/lcm_io/log_reader.hpp"
-#include "naowalk/lipm/walk_plan.hpp"
-#include "naowalk/render/camera.hpp"
-#include "naowalk/render/walk_video.hpp"
 #include "naowalk/lcm_io/walk_frame_builder.hpp"
 #include "naowalk/lcm_io/walk_params_message.hpp"
+#include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/model/urdf_model.hpp"
+#include "naowalk/render/camera.hpp"
+#include "naowalk/render/walk_video.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
@@ -108,9 +108,10 @@ void RunRender(const RenderCommandOptions& options) {
   const lipm::WalkPlan plan = PlanOf(walk.params, options.log);
   const model::UrdfModel model = LoadModel(options.urdf, walk.params.urdf);
 
-  const double period = std::isfinite(walk.params.control_period) && walk.params.control_period > 0.0
-                            ? walk.params.control_period
-                            : render::WalkVideoOptions{}.stream_period;
+  const double period =
+      std::isfinite(walk.params.control_period) && walk.params.control_period > 0.0
+          ? walk.params.control_period
+          : render::WalkVideoOptions{}.stream_period;
   const render::WalkVideoOptions video_options = ToWalkVideoOptions(options.video, period);
   const std::unique_ptr<render::WalkVideo> video = OpenWalkVideo(video_options);
 
@@ -118,16 +119,16 @@ void RunRender(const RenderCommandOptions& options) {
   for (const naowalk::walk_state_t& state : walk.states) {
     if (video->FramesDue(1e-6 * static_cast<double>(state.utime)) == 0) continue;
     const auto found = walk.stability_by_utime.find(state.utime);
-    const render::WalkFrame& frame = frames.Build(
-        state, found == walk.stability_by_utime.end() ? nullptr : &found->second);
+    const render::WalkFrame& frame =
+        frames.Build(state, found == walk.stability_by_utime.end() ? nullptr : &found->second);
     video->AddFrame(model, frames.LinkPoses(), frame);
   }
   video->Close();
-  const double duration = 1e-6 * static_cast<double>(walk.states.back().utime -
-                                                      walk.states.front().utime);
+  const double duration =
+      1e-6 * static_cast<double>(walk.states.back().utime - walk.states.front().utime);
   std::printf("render: %d frames at %g fps (%dx%d, %s camera) of %.2f s of walk%s%s%s%s\n",
-              video->frames_written(), video_options.fps, video_options.width,
-              video_options.height, render::Name(video_options.camera.mode), duration,
+              video->frames_written(), video_options.fps, video_options.width, video_options.height,
+              render::Name(video_options.camera.mode), duration,
               video_options.video_path.empty() ? "" : " -> ", video_options.video_path.c_str(),
               video_options.frames_dir.empty() ? "" : " -> ", video_options.frames_dir.c_str());
 }

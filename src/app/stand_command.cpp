@@ -11,9 +11,9 @@
 
 #include "commands.hpp"
 #include "naowalk/common/error.hpp"
+#include "naowalk/model/standing_pose.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/nao_sim.hpp"
-#include "naowalk/model/standing_pose.hpp"
 #include "physics_options.hpp"
 
 namespace naowalk::app {
@@ -38,9 +38,9 @@ struct StandSummary {
   bool fell = false;
   double torso_drift_m = 0.0;
   double weight_n = 0.0;
-  double fsr_ratio_min = 1e9;       // sum of FSRs / (m g)
+  double fsr_ratio_min = 1e9;  // sum of FSRs / (m g)
   double fsr_ratio_max = -1e9;
-  double cop_error_max_m = 0.0;     // |FSR CoP - contact CoP| in the ground plane
+  double cop_error_max_m = 0.0;  // |FSR CoP - contact CoP| in the ground plane
   double cop_error_mean_m = 0.0;
   long samples = 0;
 };

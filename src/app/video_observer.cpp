@@ -5,8 +5,8 @@
 
 namespace naowalk::app {
 
-VideoObserver::VideoObserver(const render::WalkVideoOptions& options,
-                             const model::UrdfModel& model, const lipm::WalkPlan& plan)
+VideoObserver::VideoObserver(const render::WalkVideoOptions& options, const model::UrdfModel& model,
+                             const lipm::WalkPlan& plan)
     : model_(model), plan_(plan), video_(OpenWalkVideo(options)), frames_(model, plan) {}
 
 void VideoObserver::OnCycle(const WalkCycle& cycle) {

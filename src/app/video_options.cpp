@@ -11,7 +11,8 @@ void AddVideoOptions(CLI::App& cmd, VideoFlags& f) {
       ->type_name("FILE.mp4");
   cmd.add_option("--frames", f.frames, "Write numbered PNG frames into this directory")
       ->type_name("DIR");
-  cmd.add_option("--camera", f.camera, "Camera following the torso: side, front, top, three-quarter")
+  cmd.add_option("--camera", f.camera,
+                 "Camera following the torso: side, front, top, three-quarter")
       ->capture_default_str()
       ->type_name("MODE");
   cmd.add_option("--width", f.width, "Image width [pixels] (even for a video)")

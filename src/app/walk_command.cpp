@@ -111,8 +111,9 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
                   "Read flags from a TOML file (keys as the long flags, e.g. steps = 4); flags "
                   "given on the command line win");
   AddWalkParamsOptions(*cmd, f->run.walk);
-  cmd->add_option("--ik", f->ik, "IK method: lm (Levenberg-Marquardt), nr (Newton-Raphson), gd "
-                                 "(gradient descent)")
+  cmd->add_option("--ik", f->ik,
+                  "IK method: lm (Levenberg-Marquardt), nr (Newton-Raphson), gd "
+                  "(gradient descent)")
       ->capture_default_str();
   cmd->add_option("--speed-fraction", f->run.controller.speed_fraction,
                   "Fraction of each joint's maximum speed for the targets, in (0, 1]")
@@ -128,8 +129,9 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--fsr-filter", f->fsr_filter,
                   "on: sensors not on the ground get zero weight in the CoP (paper Fig. 10)")
       ->capture_default_str();
-  cmd->add_option("--encoders", f->encoders,
-                  "Measured joint angles: exact, or quantised to the NAO's 0.1 degree encoder steps")
+  cmd->add_option(
+         "--encoders", f->encoders,
+         "Measured joint angles: exact, or quantised to the NAO's 0.1 degree encoder steps")
       ->capture_default_str();
   cmd->add_option("--fsr-noise", f->fsr_noise_N,
                   "FSR noise: standard deviation and largest bias per sensor [N]")

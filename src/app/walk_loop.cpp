@@ -61,8 +61,9 @@ WalkLoopResult WalkLoop::Run(sim::NaoSim& robot, control::WalkController& contro
       break;
     }
     if (realtime) {
-      std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<WallClock::duration>(
-                                                     std::chrono::duration<double>(result.t_reached)));
+      std::this_thread::sleep_until(wall_start +
+                                    std::chrono::duration_cast<WallClock::duration>(
+                                        std::chrono::duration<double>(result.t_reached)));
     }
   }
   result.wall_s = std::chrono::duration<double>(WallClock::now() - wall_start).count();

@@ -24,7 +24,8 @@ namespace {
 std::unique_ptr<lcm_io::Publisher> MakePublisher(const WalkOutputs& outputs) {
   auto fan_out = std::make_unique<lcm_io::FanOutPublisher>();
   fan_out->Add(std::make_unique<lcm_io::LogFilePublisher>(outputs.log_path));
-  if (!outputs.lcm_url.empty()) fan_out->Add(std::make_unique<lcm_io::LcmPublisher>(outputs.lcm_url));
+  if (!outputs.lcm_url.empty())
+    fan_out->Add(std::make_unique<lcm_io::LcmPublisher>(outputs.lcm_url));
   return fan_out;
 }
 

@@ -22,10 +22,10 @@ struct RunSettings {
 };
 
 struct WalkOutputs {
-  std::string log_path = "out/walk.lcmlog";  // LCM event log, simulated-time stamps
-  std::string lcm_url;                       // also publish live here when not empty
-  bool realtime = false;                     // pace the simulation to the wall clock
-  bool progress = false;                     // a progress line on stderr
+  std::string log_path = "out/walk.lcmlog";       // LCM event log, simulated-time stamps
+  std::string lcm_url;                            // also publish live here when not empty
+  bool realtime = false;                          // pace the simulation to the wall clock
+  bool progress = false;                          // a progress line on stderr
   std::optional<render::WalkVideoOptions> video;  // MP4 and/or PNG frames
 };
 

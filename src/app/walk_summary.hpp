@@ -10,17 +10,17 @@ namespace naowalk::app {
 
 struct WalkSummary {
   int steps_planned = 0;
-  int steps_completed = 0;        // steps whose end the robot reached standing
+  int steps_completed = 0;  // steps whose end the robot reached standing
   bool fell = false;
-  double fall_time_s = 0.0;       // walk time of the fall; 0 when it did not fall
-  bool interrupted = false;       // stopped by SIGINT
-  double duration_s = 0.0;        // walk time simulated
-  double distance_m = 0.0;        // torso x walked (ground truth)
+  double fall_time_s = 0.0;  // walk time of the fall; 0 when it did not fall
+  bool interrupted = false;  // stopped by SIGINT
+  double duration_s = 0.0;   // walk time simulated
+  double distance_m = 0.0;   // torso x walked (ground truth)
   double distance_planned_m = 0.0;
-  double margin_min_m = 0.0;      // measured (FSR) margin
+  double margin_min_m = 0.0;  // measured (FSR) margin
   double margin_mean_m = 0.0;
   double margin_positive_fraction = 0.0;  // of measured cycles
-  double margin_gt_min_m = 0.0;   // ground truth: contact CoP to the soles' outline
+  double margin_gt_min_m = 0.0;           // ground truth: contact CoP to the soles' outline
   double margin_gt_mean_m = 0.0;
   double cop_error_mean_m = 0.0;  // |FSR CoP - contact CoP|
   double cop_error_double_support_mean_m = 0.0;

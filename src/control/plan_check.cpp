@@ -58,8 +58,9 @@ void RequireReachable(const PlanCheck& check, const lipm::WalkParams& params) {
   message << "trajectory unreachable within the joint limits at t = " << check.first_unreachable_t
           << " s (IK " << ik::ToString(check.status) << ": torso "
           << 1e3 * check.errors.torso_position_m << " mm, swing foot "
-          << 1e3 * check.errors.swing_position_m << " mm from the target); zc = " << params.zc << " m, zm = " << params.zm << " m, sx = " << params.sx
-          << " m, sy = " << params.sy << " m: lower zc or shorten the step";
+          << 1e3 * check.errors.swing_position_m << " mm from the target); zc = " << params.zc
+          << " m, zm = " << params.zm << " m, sx = " << params.sx << " m, sy = " << params.sy
+          << " m: lower zc or shorten the step";
   throw InputError(message.str());
 }
 

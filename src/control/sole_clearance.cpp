@@ -37,9 +37,8 @@ SoleClearance CheckSoleClearance(const lipm::WalkPlan& plan, double cycle_s,
   const int samples = plan.SampleCount(cycle_s);
   for (int k = 0; k < samples; ++k) {
     const lipm::WalkSample sample = plan.Sample(k * cycle_s);
-    const double depth =
-        OverlapDepth(FootprintAt(sample.p_W_support, sample.support, sole),
-                     FootprintAt(sample.p_W_swing, Other(sample.support), sole));
+    const double depth = OverlapDepth(FootprintAt(sample.p_W_support, sample.support, sole),
+                                      FootprintAt(sample.p_W_swing, Other(sample.support), sole));
     if (depth > kTouchTolerance) {
       clearance.clear = false;
       clearance.first_overlap_t = sample.t;
@@ -54,8 +53,8 @@ void RequireSolesApart(const SoleClearance& clearance, const lipm::WalkParams& p
                        const SoleOutline& sole) {
   if (clearance.clear) return;
   std::ostringstream message;
-  message << "the soles overlap by " << 1e3 * clearance.depth_m << " mm at t = "
-          << clearance.first_overlap_t << " s: sy = " << params.sy
+  message << "the soles overlap by " << 1e3 * clearance.depth_m
+          << " mm at t = " << clearance.first_overlap_t << " s: sy = " << params.sy
           << " m puts the ankles " << 2e3 * params.sy << " mm apart and each sole reaches "
           << 1e3 * sole.inner << " mm inward; sy must be at least " << sole.inner << " m";
   throw InputError(message.str());

@@ -20,7 +20,8 @@ void WalkStatistics::Add(const CycleRecord& record, const CycleTruth& truth) {
     ++measured_cycles;
   }
   if (truth.margin_valid) {
-    margin_gt_min_m = truth_cycles == 0 ? truth.margin_m : std::min(margin_gt_min_m, truth.margin_m);
+    margin_gt_min_m =
+        truth_cycles == 0 ? truth.margin_m : std::min(margin_gt_min_m, truth.margin_m);
     margin_gt_sum_m += truth.margin_m;
     ++truth_cycles;
   }

@@ -39,8 +39,8 @@ FootToFootIk::FootToFootIk()
       limits_{FootToFootLimits(Foot::kLeft), FootToFootLimits(Foot::kRight)} {}
 
 IkResult FootToFootIk::Solve(Foot support, const Iso3& X_S_torso_target,
-                             const Iso3& X_S_swing_target, const LegAngles& q_warm,
-                             IkMethod method, const IkOptions& options) {
+                             const Iso3& X_S_swing_target, const LegAngles& q_warm, IkMethod method,
+                             const IkOptions& options) {
   detail::RequireValidPose("X_S_torso_target", X_S_torso_target);
   detail::RequireValidPose("X_S_swing_target", X_S_swing_target);
   detail::RequireFiniteVector("q_warm", q_warm);

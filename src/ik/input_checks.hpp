@@ -21,8 +21,7 @@ inline void RequireValidPose(std::string_view name, const Iso3& X) {
   const double orthogonality = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
   RequireInput(orthogonality < 1e-9, name, "a rigid transform (orthonormal rotation)",
                orthogonality);
-  RequireInput(R.determinant() > 0.0, name, "a proper rotation (determinant +1)",
-               R.determinant());
+  RequireInput(R.determinant() > 0.0, name, "a proper rotation (determinant +1)", R.determinant());
 }
 
 // Throws InputError unless every entry of q is finite.

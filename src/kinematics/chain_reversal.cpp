@@ -34,8 +34,8 @@ DhChain ReverseDhChain(const DhChain& chain) {
   const std::size_t n = m.joints.size();
   const Iso3 F = FlipXZ();
   DhChain reversed;
-  reversed.base = m.end.inverse() * F;   // eq. 74
-  reversed.end = F * m.base.inverse();   // eq. 73
+  reversed.base = m.end.inverse() * F;  // eq. 74
+  reversed.end = F * m.base.inverse();  // eq. 73
   reversed.joints.resize(n);
   reversed.joints[0] = DhParameters{0.0, 0.0, m.joints[n - 1].d, m.joints[n - 1].theta_offset};
   for (std::size_t i = 1; i < n; ++i) {

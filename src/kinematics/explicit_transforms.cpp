@@ -53,8 +53,8 @@ ExplicitJacobian ExplicitPoseJacobian(const DhChain& chain,
   J_b.topRows<3>() = R_b_0 * J.topRows<3>();
   J_b.bottomRows<3>() = R_b_0 * J.bottomRows<3>();
   // Eq. 67: move the linear velocity from the origin of frame n to that of frame e.
-  J_b.topRows<3>() -= R_b_n * CrossProductMatrix(chain.end.translation()) * R_b_n.transpose() *
-                      J_b.bottomRows<3>();
+  J_b.topRows<3>() -=
+      R_b_n * CrossProductMatrix(chain.end.translation()) * R_b_n.transpose() * J_b.bottomRows<3>();
   // Eq. 68: the quaternion rate map of eq. 60.
   ExplicitJacobian J_be(7, n);
   J_be.topRows<3>() = J_b.topRows<3>();

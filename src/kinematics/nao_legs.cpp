@@ -30,15 +30,15 @@ DhChain LegDhChain(Foot foot) {
   chain.base = Iso3(Eigen::Translation3d(0.0, left ? kHipOffsetY : -kHipOffsetY, -kHipOffsetZ));
   chain.joints = {
       {0.0, left ? -3.0 * kPi / 4.0 : -kPi / 4.0, 0.0, -kPi / 2.0},  // HipYawPitch
-      {0.0, -kPi / 2.0, 0.0, left ? kPi / 4.0 : -kPi / 4.0},          // HipRoll
-      {0.0, kPi / 2.0, 0.0, 0.0},                                      // HipPitch
-      {-kThighLength, 0.0, 0.0, 0.0},                                  // KneePitch
-      {-kTibiaLength, 0.0, 0.0, 0.0},                                  // AnklePitch
-      {0.0, -kPi / 2.0, 0.0, 0.0},                                     // AnkleRoll
+      {0.0, -kPi / 2.0, 0.0, left ? kPi / 4.0 : -kPi / 4.0},         // HipRoll
+      {0.0, kPi / 2.0, 0.0, 0.0},                                    // HipPitch
+      {-kThighLength, 0.0, 0.0, 0.0},                                // KneePitch
+      {-kTibiaLength, 0.0, 0.0, 0.0},                                // AnklePitch
+      {0.0, -kPi / 2.0, 0.0, 0.0},                                   // AnkleRoll
   };
-  chain.end = Iso3(Eigen::AngleAxisd(kPi, Vec3::UnitZ()) *
-                   Eigen::AngleAxisd(-kPi / 2.0, Vec3::UnitY()) *
-                   Eigen::Translation3d(0.0, 0.0, -kFootHeight));
+  chain.end =
+      Iso3(Eigen::AngleAxisd(kPi, Vec3::UnitZ()) * Eigen::AngleAxisd(-kPi / 2.0, Vec3::UnitY()) *
+           Eigen::Translation3d(0.0, 0.0, -kFootHeight));
   return chain;
 }
 
@@ -75,8 +75,8 @@ FootToFootVector ToFootToFootVector(Foot support, const LegAngles& q) {
   for (int k = 0; k < kFootToFootVariableCount; ++k) {
     x(k) = q(FootToFootLegIndex(support, k));
   }
-  x(kJointsPerLeg - 1) = 0.5 * (q(LegOffset(Foot::kLeft) + kHipYawPitch) +
-                                q(LegOffset(Foot::kRight) + kHipYawPitch));
+  x(kJointsPerLeg - 1) =
+      0.5 * (q(LegOffset(Foot::kLeft) + kHipYawPitch) + q(LegOffset(Foot::kRight) + kHipYawPitch));
   return x;
 }
 

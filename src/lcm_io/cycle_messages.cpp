@@ -62,8 +62,9 @@ void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
   msg.utime = utime;
   msg.step = sample.step;
   msg.step_kind = StepKind(sample.step, plan.StepCount());
-  msg.phase = sample.phase == lipm::Phase::kSingleSupport ? naowalk::walk_state_t::PHASE_SINGLE_SUPPORT
-                                                          : naowalk::walk_state_t::PHASE_DOUBLE_SUPPORT;
+  msg.phase = sample.phase == lipm::Phase::kSingleSupport
+                  ? naowalk::walk_state_t::PHASE_SINGLE_SUPPORT
+                  : naowalk::walk_state_t::PHASE_DOUBLE_SUPPORT;
   msg.t_step = sample.t - plan.StepStart(sample.step);
   msg.support_foot = static_cast<std::int8_t>(sample.support);
   msg.num_joints = kLegJointCount;

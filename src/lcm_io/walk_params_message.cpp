@@ -23,7 +23,8 @@ void FillParams(const lipm::WalkParams& walk, const control::ControllerOptions& 
   msg.speed_fraction = controller.speed_fraction;
   msg.measure = controller.measure;
   msg.z_eps = controller.stability.z_eps;
-  msg.angles_source = controller.angles == control::AngleSource::kReference ? "reference" : "sensor";
+  msg.angles_source =
+      controller.angles == control::AngleSource::kReference ? "reference" : "sensor";
   msg.fsr_filter = controller.stability.filter_off_ground;
   msg.fsr_noise = sim.fsr_noise.sigma;
   msg.fsr_range = sim.fsr_range_max;

@@ -58,8 +58,8 @@ TorsoForward::TorsoForward(double omega, double ts, double td, double s)
   RequireTiming(omega, ts, td);
   const double tanh_h = std::tanh(h_);
   const double k = omega * td / 2.0;
-  alpha_ = s * omega / (tanh_h + k);  // eq. 24 with (gamma + 1) / (gamma - 1) = coth h
-  beta_ = s * k / (tanh_h + k);       // eq. 23, = alpha_x td / 2
+  alpha_ = s * omega / (tanh_h + k);       // eq. 24 with (gamma + 1) / (gamma - 1) = coth h
+  beta_ = s * k / (tanh_h + k);            // eq. 23, = alpha_x td / 2
   amplitude_ = s * tanh_h / (tanh_h + k);  // s - beta_x without the subtraction
 }
 

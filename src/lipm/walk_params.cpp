@@ -23,8 +23,7 @@ void Validate(const WalkParams& params) {
   RequireRange("zm", params.zm, 0.0, false, 0.2, "in [0, 0.2] m");
   RequireRange("y_off", params.y_off, 0.0, false, 0.1, "in [0, 0.1] m");
   RequireRange("g", params.g, 0.1, false, 100.0, "in [0.1, 100] m/s^2");
-  RequireInput(params.steps >= 2 && params.steps <= 1000, "steps", "in [2, 1000]",
-               params.steps);
+  RequireInput(params.steps >= 2 && params.steps <= 1000, "steps", "in [2, 1000]", params.steps);
 }
 
 }  // namespace naowalk::lipm

@@ -194,8 +194,8 @@ std::vector<Footstep> WalkPlan::Footsteps() const {
     const TimeInterval swing = PhaseInterval(step, Phase::kSingleSupport);
     const double offset_x = (2 * step - 1) * sx;
     const double land_x = offset_x + (last ? sx : 3.0 * sx);  // eqs. 28, 42, 46
-    steps.push_back({Other(Support(step)), Vec3(land_x, -Side(step) * sy, 0.0),
-                     StepStart(step) + swing.end});
+    steps.push_back(
+        {Other(Support(step)), Vec3(land_x, -Side(step) * sy, 0.0), StepStart(step) + swing.end});
   }
   return steps;
 }

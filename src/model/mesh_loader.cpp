@@ -12,8 +12,8 @@ namespace {
 
 Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
-  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2,
-      m.d3, m.d4;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
   return out;
 }
 
@@ -30,10 +30,10 @@ void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_
       const aiVector3D& p = mesh.mVertices[v];
       const Eigen::Vector4d p_file = X_file_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
       out.vertices.push_back(p_file.head<3>().cwiseProduct(scale));
-      const Vec3 n = mesh.HasNormals()
-                         ? Vec3(normal_map * Vec3(mesh.mNormals[v].x, mesh.mNormals[v].y,
-                                                  mesh.mNormals[v].z))
-                         : Vec3::Zero();
+      const Vec3 n =
+          mesh.HasNormals()
+              ? Vec3(normal_map * Vec3(mesh.mNormals[v].x, mesh.mNormals[v].y, mesh.mNormals[v].z))
+              : Vec3::Zero();
       // Degenerate faces can leave a zero normal; any unit vector keeps the lighting finite.
       out.normals.push_back(n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::UnitZ());
     }

@@ -83,8 +83,8 @@ UrdfGeometry ToGeometry(const urdf::Geometry& geometry, const std::string& base_
       if (path.is_relative()) path = std::filesystem::path(base_dir) / path;
       if (!std::filesystem::is_regular_file(path)) {
         throw InputError(Where(source) + "link '" + link_name + "' names mesh file '" +
-                         mesh.filename + "', which does not exist (looked for " +
-                         path.string() + ")");
+                         mesh.filename + "', which does not exist (looked for " + path.string() +
+                         ")");
       }
       out.mesh_path = path.string();
       out.mesh_scale = Vec3(mesh.scale.x, mesh.scale.y, mesh.scale.z);

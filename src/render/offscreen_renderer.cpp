@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "naowalk/common/error.hpp"
-#include "naowalk/render/bitmap_font.hpp"
 #include "naowalk/model/mesh_loader.hpp"
+#include "naowalk/render/bitmap_font.hpp"
+#include "naowalk/render/primitive_meshes.hpp"
 #include "naowalk/render/render_error.hpp"
 #include "naowalk/render/scene_validation.hpp"
-#include "naowalk/render/primitive_meshes.hpp"
 
 namespace naowalk::render {
 

@@ -17,13 +17,10 @@ int AddVertex(TriangleMesh& mesh, const V3& position, const V3& normal) {
   return static_cast<int>(mesh.vertices.size() - 1);
 }
 
-void AddTriangle(TriangleMesh& mesh, int a, int b, int c) {
-  mesh.triangles.push_back({a, b, c});
-}
+void AddTriangle(TriangleMesh& mesh, int a, int b, int c) { mesh.triangles.push_back({a, b, c}); }
 
 // A quad a-b-c-d, counter-clockwise seen from outside, as two triangles.
-void AddQuad(TriangleMesh& mesh, int a, int b, int c,
-             int d) {
+void AddQuad(TriangleMesh& mesh, int a, int b, int c, int d) {
   AddTriangle(mesh, a, b, c);
   AddTriangle(mesh, a, c, d);
 }
@@ -95,8 +92,7 @@ TriangleMesh MakeUnitSphere(int slices, int stacks) {
     const double polar = std::numbers::pi * s / stacks;  // 0 at +z
     for (int i = 0; i <= slices; ++i) {
       const double azimuth = 2.0 * std::numbers::pi * i / slices;
-      const V3 p(std::sin(polar) * std::cos(azimuth),
-                 std::sin(polar) * std::sin(azimuth),
+      const V3 p(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth),
                  std::cos(polar));
       AddVertex(mesh, p, p);
     }

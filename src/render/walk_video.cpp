@@ -17,8 +17,8 @@ constexpr double kFrameTolerance = 1e-6;
 RenderOptions ToRenderOptions(const WalkVideoOptions& options) {
   RequireInput(std::isfinite(options.fps) && options.fps > 0.0 && options.fps <= 1000.0,
                "video fps", "in (0, 1000] frames per second", options.fps);
-  RequireInput(std::isfinite(options.stream_period) && options.stream_period > 0.0,
-               "stream period", "finite and > 0 s", options.stream_period);
+  RequireInput(std::isfinite(options.stream_period) && options.stream_period > 0.0, "stream period",
+               "finite and > 0 s", options.stream_period);
   if (options.video_path.empty() && options.frames_dir.empty()) {
     throw InputError("a walk video needs an output: a video file or a frames directory");
   }
@@ -40,8 +40,8 @@ WalkVideo::WalkVideo(const WalkVideoOptions& options)
     VideoOptions video;
     video.fps = options_.fps;
     video.ffmpeg = options_.ffmpeg;
-    video_ = std::make_unique<VideoWriter>(options_.video_path, options_.width, options_.height,
-                                           video);
+    video_ =
+        std::make_unique<VideoWriter>(options_.video_path, options_.width, options_.height, video);
   }
 }
 

@@ -11,12 +11,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "naowalk/common/error.hpp"
-#include "naowalk/model/mesh_loader.hpp"
-#include "naowalk/model/urdf_kinematics.hpp"
 #include "bullet_conversions.hpp"
 #include "multibody_constraints.hpp"
 #include "multibody_poses.hpp"
+#include "naowalk/common/error.hpp"
+#include "naowalk/model/mesh_loader.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
 #include "robot_constraint_solver.hpp"
 
 namespace naowalk::sim {
@@ -42,10 +42,10 @@ constexpr double kHardConstraintImpulse = 100.0;
 // A rigid body of the multibody: URDF links joined by fixed joints, starting at `anchor`.
 struct Body {
   int anchor_link = -1;
-  int parent_joint = -1;          // the movable joint whose child is the anchor (-1 for the base)
+  int parent_joint = -1;  // the movable joint whose child is the anchor (-1 for the base)
   double mass = 0.0;
   Vec3 p_anchor_com = Vec3::Zero();
-  Mat3 I_anchor = Mat3::Zero();   // about the CoM, anchor axes
+  Mat3 I_anchor = Mat3::Zero();        // about the CoM, anchor axes
   Iso3 X_anchor_B = Iso3::Identity();  // Bullet frame: CoM and principal axes
   Vec3 principal_moments = Vec3::Zero();
 };
@@ -69,12 +69,12 @@ struct BulletWorld::Impl {
   std::unique_ptr<btBoxShape> ground_shape;
   std::unique_ptr<btRigidBody> ground;
 
-  std::vector<Body> bodies;                    // bodies[0] is the base
-  std::vector<int> body_of_link;               // URDF link -> body
-  std::vector<Iso3> X_B_link;                  // URDF link frame in its body's Bullet frame
-  std::vector<int> bullet_link_of_joint;       // movable joint -> Bullet link index, else -2
-  std::vector<ServoMotorConstraint*> motors;   // per joint, null when it has none
-  std::vector<Iso3> X_W_B;                     // body poses, updated after every step
+  std::vector<Body> bodies;                   // bodies[0] is the base
+  std::vector<int> body_of_link;              // URDF link -> body
+  std::vector<Iso3> X_B_link;                 // URDF link frame in its body's Bullet frame
+  std::vector<int> bullet_link_of_joint;      // movable joint -> Bullet link index, else -2
+  std::vector<ServoMotorConstraint*> motors;  // per joint, null when it has none
+  std::vector<Iso3> X_W_B;                    // body poses, updated after every step
   std::vector<ContactPoint> contacts;
   double self_contact_force = 0.0;
   btAlignedObjectArray<btQuaternion> scratch_q;
@@ -146,8 +146,8 @@ void BulletWorld::Impl::GroupBodies() {
   }
   X_B_link.resize(link_count);
   for (size_t l = 0; l < link_count; ++l) {
-    X_B_link[l] = bodies[static_cast<size_t>(body_of_link[l])].X_anchor_B.inverse() *
-                  X_anchor_link[l];
+    X_B_link[l] =
+        bodies[static_cast<size_t>(body_of_link[l])].X_anchor_B.inverse() * X_anchor_link[l];
   }
 }
 
@@ -261,9 +261,9 @@ void BulletWorld::Impl::BuildMultiBody() {
       constraints.push_back(std::move(motor));
     } else {
       const int master = bullet_link_of_joint[static_cast<size_t>(joint.mimic_of)];
-      constraints.push_back(std::make_unique<MimicConstraint>(
-          body.get(), link, master, joint.mimic_multiplier, joint.mimic_offset,
-          kHardConstraintImpulse));
+      constraints.push_back(
+          std::make_unique<MimicConstraint>(body.get(), link, master, joint.mimic_multiplier,
+                                            joint.mimic_offset, kHardConstraintImpulse));
     }
   }
   // A model the fast solver cannot take (a branch of more than 12 joints) gets Bullet's.
@@ -298,9 +298,7 @@ std::vector<int> BulletWorld::Impl::LimbGroups() const {
   return group;
 }
 
-void BulletWorld::Impl::UpdateBodyPoses() {
-  MultiBodyPoses(*body, scratch_world_to_local, X_W_B);
-}
+void BulletWorld::Impl::UpdateBodyPoses() { MultiBodyPoses(*body, scratch_world_to_local, X_W_B); }
 
 void BulletWorld::Impl::CollectContacts() {
   contacts.clear();
@@ -346,10 +344,8 @@ BulletWorld::BulletWorld(const model::UrdfModel& model, const WorldOptions& opti
   RequireInput(options.dt > 0.0 && options.dt <= 0.01, "dt", "in (0, 0.01] s", options.dt);
   RequireInput(options.solver_iterations >= 1, "solver_iterations", ">= 1",
                options.solver_iterations);
-  RequireInput(options.solver_residual >= 0.0, "solver_residual", ">= 0",
-               options.solver_residual);
-  RequireInput(options.joint_row_passes >= 1, "joint_row_passes", ">= 1",
-               options.joint_row_passes);
+  RequireInput(options.solver_residual >= 0.0, "solver_residual", ">= 0", options.solver_residual);
+  RequireInput(options.joint_row_passes >= 1, "joint_row_passes", ">= 1", options.joint_row_passes);
   if (options.reference_solver && options.hard_joint_rows_last) {
     throw InputError("hard_joint_rows_last needs naowalk's solver, not the reference solver");
   }

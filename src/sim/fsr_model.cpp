@@ -50,8 +50,8 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
     for (int k = 0; k < kFsrPerFoot; ++k) {
       const Vec2 p = SensorPosition(foot, k);
-      weighted += f[FsrOffset(foot) + k] *
-                  (X_W_sole[static_cast<size_t>(foot)] * Vec3(p.x(), p.y(), 0.0));
+      weighted +=
+          f[FsrOffset(foot) + k] * (X_W_sole[static_cast<size_t>(foot)] * Vec3(p.x(), p.y(), 0.0));
     }
   }
   return weighted / f.sum();  // eq. 82
@@ -74,8 +74,8 @@ FsrForces FsrModel::Read(const std::array<double, 2>& normal_force,
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
     const size_t f = static_cast<size_t>(foot);
     const double force = std::max(0.0, normal_force[f]);
-    const auto weights = force > 0.0 ? FsrWeights(foot, p_S_cop[f])
-                                     : std::array<double, kFsrPerFoot>{0, 0, 0, 0};
+    const auto weights =
+        force > 0.0 ? FsrWeights(foot, p_S_cop[f]) : std::array<double, kFsrPerFoot>{0, 0, 0, 0};
     for (int k = 0; k < kFsrPerFoot; ++k) {
       out[FsrOffset(foot) + k] = force * weights[static_cast<size_t>(k)];
     }

@@ -40,9 +40,9 @@ int JointSpaceConstraint::getIslandIdA() const {
 
 btMultiBodySolverConstraint& JointSpaceConstraint::AddRow(btMultiBodyConstraintArray& rows,
                                                           btMultiBodyJacobianData& data,
-                                                          const btContactSolverInfo& info,
-                                                          int row, double desired_velocity,
-                                                          double lower, double upper) {
+                                                          const btContactSolverInfo& info, int row,
+                                                          double desired_velocity, double lower,
+                                                          double upper) {
   btMultiBodySolverConstraint& r = rows.expandNonInitializing();
   r.m_orgConstraint = this;
   r.m_orgDofIndex = row;
@@ -185,8 +185,7 @@ void MimicConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   jacobianA(0)[DofColumn(master_link_)] = -multiplier_;
   const double error =
       m_bodyA->getJointPos(m_linkA) - multiplier_ * m_bodyA->getJointPos(master_link_) - offset_;
-  AddRow(rows, data, info, 0, -error / info.m_timeStep, -m_maxAppliedImpulse,
-         m_maxAppliedImpulse);
+  AddRow(rows, data, info, 0, -error / info.m_timeStep, -m_maxAppliedImpulse, m_maxAppliedImpulse);
 }
 
 }  // namespace naowalk::sim

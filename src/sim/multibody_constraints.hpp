@@ -42,8 +42,8 @@ class JointSpaceConstraint : public btMultiBodyConstraint {
 
  private:
   // fillMultiBodyConstraint for a one-body row without position error, response from mass_.
-  void FillRow(btMultiBodySolverConstraint& r, btMultiBodyJacobianData& data, const double* jacobian,
-               double desired_velocity, double lower, double upper) const;
+  void FillRow(btMultiBodySolverConstraint& r, btMultiBodyJacobianData& data,
+               const double* jacobian, double desired_velocity, double lower, double upper) const;
 
   const MultiBodyMassMatrix* mass_ = nullptr;
 };

@@ -56,15 +56,15 @@ class MultiBodyMassMatrix {
   // The joints of one branch off the base, with the pieces of M^-1 that involve them.
   // Branch blocks have at most kMaxBranchDofs rows: small fixed-capacity matrices, no heap.
   struct Branch {
-    using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBranchDofs,
-                                 kMaxBranchDofs>;
+    using Square =
+        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxBranchDofs, kMaxBranchDofs>;
     using Block6 = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxBranchDofs, 6>;
-    std::vector<int> dofs;               // columns of M
-    Square B;                            // M(dofs, dofs), then its inverse
-    Eigen::LLT<Square> factor;           // of M(dofs, dofs)
-    Block6 C;                            // M(dofs, base)
-    Block6 X;                            // M(dofs, dofs)^-1 C
-    Block6 Y;                            // M^-1(dofs, base) = -X S^-1
+    std::vector<int> dofs;      // columns of M
+    Square B;                   // M(dofs, dofs), then its inverse
+    Eigen::LLT<Square> factor;  // of M(dofs, dofs)
+    Block6 C;                   // M(dofs, base)
+    Block6 X;                   // M(dofs, dofs)^-1 C
+    Block6 Y;                   // M^-1(dofs, base) = -X S^-1
   };
   void FindBranches(const btMultiBody& body);
   void Invert();
@@ -73,7 +73,7 @@ class MultiBodyMassMatrix {
   Eigen::MatrixXd M_inverse_;
   std::vector<Branch> branches_;
   std::vector<Mat6, Eigen::aligned_allocator<Mat6>> composite_;  // per body, world, at origin
-  std::vector<Vec6, Eigen::aligned_allocator<Vec6>> motion_;      // per link: its joint's axis
+  std::vector<Vec6, Eigen::aligned_allocator<Vec6>> motion_;     // per link: its joint's axis
   std::vector<btQuaternion> world_to_local_;
   std::vector<Iso3> X_W_B_;  // body poses (CoM, principal axes) in W
 };

@@ -52,8 +52,8 @@ struct NaoSim::Impl {
   BulletWorld world;
   const model::UrdfModel& model;
   FsrModel fsr;
-  std::vector<int> servo_of_joint;     // model joint -> index into servos (master's for a mimic)
-  std::vector<int> servo_joint;        // servo -> model joint
+  std::vector<int> servo_of_joint;  // model joint -> index into servos (master's for a mimic)
+  std::vector<int> servo_joint;     // servo -> model joint
   std::vector<JointServo> servos;
   std::array<int, kLegJointCount> leg_joint{};  // LegAngles index -> model joint
   int torso_link = 0;
@@ -67,7 +67,8 @@ struct NaoSim::Impl {
   Vec3 previous_v_W_imu = Vec3::Zero();
 
   Impl(const model::UrdfModel& loaded, const SimOptions& options)
-      : world(loaded, ToWorldOptions(options, loaded)), model(world.Model()),
+      : world(loaded, ToWorldOptions(options, loaded)),
+        model(world.Model()),
         fsr(options.fsr_noise, options.fsr_range_max, options.seed) {}
 
   void ResetHistory();
@@ -234,8 +235,8 @@ void NaoSim::Advance(double seconds) {
       JointServo& servo = s.servos[i];
       servo.Advance(dt);
       const double stiffness = servo.Limits().max_effort / options_.servo_full_torque_error;
-      s.world.SetJointMotor(s.servo_joint[i], servo.Setpoint(), servo.SetpointVelocity(),
-                            stiffness, stiffness * options_.servo_damping_time, servo.MaxTorque());
+      s.world.SetJointMotor(s.servo_joint[i], servo.Setpoint(), servo.SetpointVelocity(), stiffness,
+                            stiffness * options_.servo_damping_time, servo.MaxTorque());
     }
     s.world.Step();
     ++s.steps;
@@ -289,8 +290,8 @@ void NaoSim::SetJointTarget(std::string_view joint, double angle, double speed_f
   if (!s.model.joints[static_cast<size_t>(j)].IsIndependent()) {
     throw InputError("joint '" + std::string(joint) + "' is not an independent joint");
   }
-  s.servos[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(j)])].SetTarget(
-      angle, speed_fraction);
+  s.servos[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(j)])].SetTarget(angle,
+                                                                                    speed_fraction);
 }
 
 void NaoSim::SetStiffness(double stiffness) {

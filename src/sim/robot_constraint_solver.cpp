@@ -17,18 +17,17 @@ namespace naowalk::sim {
 namespace {
 
 // Contact-point settings that change Bullet's row formulas; the fast rows implement none of them.
-constexpr int kSpecialContactFlags = BT_CONTACT_FLAG_HAS_CONTACT_CFM |
-                                     BT_CONTACT_FLAG_HAS_CONTACT_ERP |
-                                     BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING |
-                                     BT_CONTACT_FLAG_FRICTION_ANCHOR;
+constexpr int kSpecialContactFlags =
+    BT_CONTACT_FLAG_HAS_CONTACT_CFM | BT_CONTACT_FLAG_HAS_CONTACT_ERP |
+    BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING | BT_CONTACT_FLAG_FRICTION_ANCHOR;
 // Upper bound of a normal contact impulse, as in Bullet.
 constexpr double kUnboundedImpulse = 1e10;
 
 // v += a x, the inner loop of every row update. Element by element (no reordered sums), so the
 // AVX2 clone, picked at run time where the CPU has it, gives the same bits as the SSE2 default.
 __attribute__((target_clones("avx2", "default"))) void AddScaled(double* __restrict v, double a,
-                                                                const double* __restrict x,
-                                                                int n) {
+                                                                 const double* __restrict x,
+                                                                 int n) {
   for (int i = 0; i < n; ++i) v[i] += a * x[i];
 }
 
@@ -174,8 +173,7 @@ void RobotConstraintSolver::AddRobotGroundContact(btPersistentManifold& manifold
         AddContactRow(m_multiBodyNormalContactConstraints, point, robot_side->m_link, p_W,
                       side * point.m_normalWorldOnB, false, ground_body, info);
     normal.m_frictionIndex = m_multiBodyFrictionContactConstraints.size();
-    btPlaneSpace1(point.m_normalWorldOnB, point.m_lateralFrictionDir1,
-                  point.m_lateralFrictionDir2);
+    btPlaneSpace1(point.m_normalWorldOnB, point.m_lateralFrictionDir1, point.m_lateralFrictionDir2);
     point.m_lateralFrictionDir1.normalize();
     point.m_lateralFrictionDir2.normalize();
     AddContactRow(m_multiBodyFrictionContactConstraints, point, robot_side->m_link, p_W,
@@ -191,8 +189,7 @@ void RobotConstraintSolver::AddRobotGroundContact(btPersistentManifold& manifold
 
 btMultiBodySolverConstraint& RobotConstraintSolver::AddContactRow(
     btMultiBodyConstraintArray& rows, btManifoldPoint& point, int link, const btVector3& p_W,
-    const btVector3& direction_W, bool friction, int ground_body,
-    const btContactSolverInfo& info) {
+    const btVector3& direction_W, bool friction, int ground_body, const btContactSolverInfo& info) {
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   row.m_orgConstraint = nullptr;
   row.m_orgDofIndex = -1;
@@ -260,8 +257,7 @@ double RobotConstraintSolver::ResolveRow(const btMultiBodySolverConstraint& row,
                                          const SparseRow& J) {
   const int dofs = robot_->getNumDofs() + 6;
   double* dv = &m_data.m_deltaVelocities[row.m_deltaVelAindex];
-  double delta =
-      row.m_rhs - row.m_appliedImpulse * row.m_cfm - Dot(J, dv) * row.m_jacDiagABInv;
+  double delta = row.m_rhs - row.m_appliedImpulse * row.m_cfm - Dot(J, dv) * row.m_jacDiagABInv;
   const double sum = row.m_appliedImpulse + delta;
   if (sum < row.m_lowerLimit) {
     delta = row.m_lowerLimit - row.m_appliedImpulse;
@@ -283,10 +279,8 @@ double RobotConstraintSolver::ResolveFrictionPair(const btMultiBodySolverConstra
   const int dofs = robot_->getNumDofs() + 6;
   double* dv = &m_data.m_deltaVelocities[a.m_deltaVelAindex];
   // Both rows see the velocities from before either is updated (as Bullet's cone rows).
-  double delta_b =
-      b.m_rhs - b.m_appliedImpulse * b.m_cfm - Dot(J_b, dv) * b.m_jacDiagABInv;
-  double delta_a =
-      a.m_rhs - a.m_appliedImpulse * a.m_cfm - Dot(J_a, dv) * a.m_jacDiagABInv;
+  double delta_b = b.m_rhs - b.m_appliedImpulse * b.m_cfm - Dot(J_b, dv) * b.m_jacDiagABInv;
+  double delta_a = a.m_rhs - a.m_appliedImpulse * a.m_cfm - Dot(J_a, dv) * a.m_jacDiagABInv;
   const double sum_a = a.m_appliedImpulse + delta_a;
   const double sum_b = b.m_appliedImpulse + delta_b;
   a.m_appliedImpulse = sum_a;
@@ -308,26 +302,22 @@ double RobotConstraintSolver::ResolveFrictionPair(const btMultiBodySolverConstra
   return delta_a / a.m_jacDiagABInv + delta_b / b.m_jacDiagABInv;
 }
 
-btScalar RobotConstraintSolver::solveSingleIteration(int iteration, btCollisionObject** bodies,
-                                                     int body_count,
-                                                     btPersistentManifold** manifolds,
-                                                     int manifold_count,
-                                                     btTypedConstraint** constraints,
-                                                     int constraint_count,
-                                                     const btContactSolverInfo& info,
-                                                     btIDebugDraw* debug) {
+btScalar RobotConstraintSolver::solveSingleIteration(
+    int iteration, btCollisionObject** bodies, int body_count, btPersistentManifold** manifolds,
+    int manifold_count, btTypedConstraint** constraints, int constraint_count,
+    const btContactSolverInfo& info, btIDebugDraw* debug) {
   const bool cone = (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) &&
                     !(info.m_solverMode & SOLVER_DISABLE_IMPLICIT_CONE_FRICTION);
   if (!fast_rows_ || !cone) {
-    return btMultiBodyConstraintSolver::solveSingleIteration(
-        iteration, bodies, body_count, manifolds, manifold_count, constraints, constraint_count,
-        info, debug);
+    return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, body_count,
+                                                             manifolds, manifold_count, constraints,
+                                                             constraint_count, info, debug);
   }
   // Rigid-body rows first (none between the robot and a static ground), then as Bullet: the
   // joint rows in alternating order for the inner passes, the normal rows, the friction pairs.
   double residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
-      iteration, bodies, body_count, manifolds, manifold_count, constraints, constraint_count,
-      info, debug);
+      iteration, bodies, body_count, manifolds, manifold_count, constraints, constraint_count, info,
+      debug);
   const int joint_rows = m_multiBodyNonContactConstraints.size();
   double joint_residual = 0.0;
   for (int pass = 0; pass < info.m_numNonContactInnerIterations; ++pass) {
@@ -362,8 +352,8 @@ btScalar RobotConstraintSolver::solveSingleIteration(int iteration, btCollisionO
     }
   }
   for (const int j : hard_rows_) {
-    const double r = ResolveRow(m_multiBodyNonContactConstraints[j],
-                                joint_jacobians_[static_cast<size_t>(j)]);
+    const double r =
+        ResolveRow(m_multiBodyNonContactConstraints[j], joint_jacobians_[static_cast<size_t>(j)]);
     residual = std::max(residual, r * r);
   }
   robot_->setPosUpdated(false);  // the fast path runs only with a robot

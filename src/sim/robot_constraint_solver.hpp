@@ -70,10 +70,9 @@ class RobotConstraintSolver : public btMultiBodyConstraintSolver {
   bool IsRobotGroundContact(const btPersistentManifold& manifold) const;
   void AddRobotGroundContact(btPersistentManifold& manifold, const btContactSolverInfo& info);
   btMultiBodySolverConstraint& AddContactRow(btMultiBodyConstraintArray& rows,
-                                             btManifoldPoint& point, int link,
-                                             const btVector3& p_W, const btVector3& direction_W,
-                                             bool friction, int ground_body,
-                                             const btContactSolverInfo& info);
+                                             btManifoldPoint& point, int link, const btVector3& p_W,
+                                             const btVector3& direction_W, bool friction,
+                                             int ground_body, const btContactSolverInfo& info);
   bool RowIsOnRobotOnly(const btMultiBodySolverConstraint& row) const;
   // The non-zero entries of every row's Jacobian, in the order of `rows`.
   void IndexJacobians(const btMultiBodyConstraintArray& rows, std::vector<SparseRow>& out);
@@ -87,12 +86,12 @@ class RobotConstraintSolver : public btMultiBodyConstraintSolver {
 
   btMultiBody* robot_ = nullptr;
   MultiBodyMassMatrix mass_;
-  std::vector<int> nonzero_index_;      // dof of each non-zero Jacobian entry
+  std::vector<int> nonzero_index_;  // dof of each non-zero Jacobian entry
   std::vector<double> nonzero_value_;
   std::vector<SparseRow> joint_jacobians_, normal_jacobians_, friction_jacobians_;
   bool hard_rows_last_ = false;
   std::vector<int> hard_rows_;  // indices of the hard joint rows of the current solve
-  bool fast_rows_ = false;  // every row of the current solve is on the robot alone
+  bool fast_rows_ = false;      // every row of the current solve is on the robot alone
 };
 
 }  // namespace naowalk::sim

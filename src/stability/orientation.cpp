@@ -36,9 +36,9 @@ TwoTerm TwoProduct(double a, double b) {
 // the sign of the exact total.
 int ExactOrientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   // (b - a) x (c - a) = ax*by - ay*bx + bx*cy - by*cx + cx*ay - cy*ax.
-  const std::array<TwoTerm, 6> products = {
-      TwoProduct(a.x(), b.y()),  TwoProduct(-a.y(), b.x()), TwoProduct(b.x(), c.y()),
-      TwoProduct(-b.y(), c.x()), TwoProduct(c.x(), a.y()),  TwoProduct(-c.y(), a.x())};
+  const std::array<TwoTerm, 6> products = {TwoProduct(a.x(), b.y()), TwoProduct(-a.y(), b.x()),
+                                           TwoProduct(b.x(), c.y()), TwoProduct(-b.y(), c.x()),
+                                           TwoProduct(c.x(), a.y()), TwoProduct(-c.y(), a.x())};
   std::array<double, 12> expansion{};
   int length = 0;
   const auto grow = [&expansion, &length](double term) {

@@ -42,7 +42,8 @@ double SignedDistanceToConvexPolygon(const Vec2& p, std::span<const Vec2> polygo
     return -DistanceToSegment(p, polygon_ccw[0], polygon_ccw[1]);
   }
   for (int i = 0; i < n; ++i) {
-    const int turn = Orientation(polygon_ccw[i], polygon_ccw[(i + 1) % n], polygon_ccw[(i + 2) % n]);
+    const int turn =
+        Orientation(polygon_ccw[i], polygon_ccw[(i + 1) % n], polygon_ccw[(i + 2) % n]);
     if (turn <= 0) {
       RequireInput(false, "polygon turn (strictly left for convex ccw)", "> 0", turn);
     }

@@ -6,8 +6,8 @@
 
 namespace naowalk::stability {
 
-SoleSupport SupportOfSoles(const std::array<Iso3, 2>& X_S_sole, const std::array<bool, 2>& in_contact,
-                           const SoleOutline& outline) {
+SoleSupport SupportOfSoles(const std::array<Iso3, 2>& X_S_sole,
+                           const std::array<bool, 2>& in_contact, const SoleOutline& outline) {
   std::array<Vec2, 8> corners;
   int count = 0;
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {

@@ -46,8 +46,7 @@ StabilityResult Measure(const std::array<Vec3, kFsrCount>& p_S_sensors, const Fs
     result.status = MarginStatus::kDegenerateSupport;
     result.margin_m = kNaN;
   } else {
-    result.status =
-        result.hull_size >= 3 ? MarginStatus::kOk : MarginStatus::kDegenerateSupport;
+    result.status = result.hull_size >= 3 ? MarginStatus::kOk : MarginStatus::kDegenerateSupport;
     result.margin_m = SignedDistanceToConvexPolygon(
         result.cop_S, std::span<const Vec2>(result.hull_S.data(), result.hull_size));
   }

@@ -116,7 +116,9 @@ naowalk::stability_t Stability(int i) {
   s.support_foot = naowalk::stability_t::FOOT_LEFT;
   const naowalk::SoleOutline sole;
   s.num_aos_points = 4;
-  s.aos_S = {{-sole.back, -sole.inner}, {sole.front, -sole.inner}, {sole.front, sole.outer},
+  s.aos_S = {{-sole.back, -sole.inner},
+             {sole.front, -sole.inner},
+             {sole.front, sole.outer},
              {-sole.back, sole.outer}};
   s.cop_S[0] = kCop_S.x();
   s.cop_S[1] = kCop_S.y();
@@ -159,9 +161,9 @@ TEST_CASE("naowalk render re-renders a logged walk to an MP4 of the expected fra
   for (const auto& [fps, frames] : {std::pair{25, 25}, std::pair{10, 10}}) {
     CAPTURE(fps);
     const std::string video = dir.File("walk" + std::to_string(fps) + ".mp4");
-    const RunResult run = Run(dir, "render --log '" + log + "' --video '" + video +
-                                       "' --width 160 --height 120 --camera side --fps " +
-                                       std::to_string(fps));
+    const RunResult run =
+        Run(dir, "render --log '" + log + "' --video '" + video +
+                     "' --width 160 --height 120 --camera side --fps " + std::to_string(fps));
     REQUIRE(run.exit_code == 0);
     CHECK(run.stderr_text.empty());
     const std::string probe = naowalk::testing::RunCommand(

@@ -55,8 +55,8 @@ std::string ReadBytes(const std::string& path) {
 Run Naowalk(const TempDir& dir, const std::string& args, const std::string& env = "") {
   const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
   const std::string command = "cd '" + std::string(NAOWALK_SOURCE_DIR) + "' && " + env + " '" +
-                              std::string(NAOWALK_EXE) + "' " + args + " >'" + out + "' 2>'" +
-                              err + "'";
+                              std::string(NAOWALK_EXE) + "' " + args + " >'" + out + "' 2>'" + err +
+                              "'";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(out), ReadText(err)};
 }
@@ -188,8 +188,8 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
                                                              cop_S.y() - stability[i].cop_gt_S[1]));
       // On flat ground the ZMP from the momentum rate is the contact CoP: two computations.
       REQUIRE(t.zmp_valid);
-      zmp_cop_distance = std::max(zmp_cop_distance,
-                                  std::hypot(t.zmp_W[0] - t.cop_W[0], t.zmp_W[1] - t.cop_W[1]));
+      zmp_cop_distance =
+          std::max(zmp_cop_distance, std::hypot(t.zmp_W[0] - t.cop_W[0], t.zmp_W[1] - t.cop_W[1]));
     }
     force_sum += t.total_force;
   }
@@ -243,8 +243,9 @@ TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[
   CHECK(LargestFsrReading(walk.stability) == 25.0);
 }
 
-TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-iterations, --friction",
-          "[walk]") {
+TEST_CASE(
+    "Physics flags reach the simulation and the log: --solver, --solver-iterations, --friction",
+    "[walk]") {
   struct Walk {
     naowalk::walk_params_t params;
     naowalk::walk_state_t last_state;
@@ -277,8 +278,8 @@ TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-it
   CHECK(bullet.params.friction == 0.7);
   double torso_difference = 0.0;
   for (int i = 0; i < 3; ++i) {
-    torso_difference = std::max(
-        torso_difference, std::abs(bullet.last_state.p_W_torso[i] - standard.last_state.p_W_torso[i]));
+    torso_difference = std::max(torso_difference, std::abs(bullet.last_state.p_W_torso[i] -
+                                                           standard.last_state.p_W_torso[i]));
   }
   CHECK(torso_difference > 0.0);
   CHECK(torso_difference < 0.01);
@@ -289,8 +290,10 @@ TEST_CASE("Physics flags reach the simulation and the log: --solver, --solver-it
   CHECK(std::abs(frictionless.distance_m) < 0.005);
 }
 
-TEST_CASE("--encoders quantised: measured angles on the 0.1 degree grid, FK off the truth by less "
-          "than a millimetre", "[walk]") {
+TEST_CASE(
+    "--encoders quantised: measured angles on the 0.1 degree grid, FK off the truth by less "
+    "than a millimetre",
+    "[walk]") {
   constexpr double kStep = 0.1 * M_PI / 180.0;
   struct Walk {
     std::string encoders;
@@ -380,7 +383,8 @@ TEST_CASE("Same flags and seed give a byte-identical log", "[walk]") {
   CHECK(log_a == ReadText(b.File("walk.lcmlog")));
   // Another seed draws other FSR noise: the logs differ.
   TempDir c("walk-same-c");
-  REQUIRE(Naowalk(c, WalkArgs(c, "--steps 3 --timing off --fsr-noise 0.2 --seed 8")).exit_code == 0);
+  REQUIRE(Naowalk(c, WalkArgs(c, "--steps 3 --timing off --fsr-noise 0.2 --seed 8")).exit_code ==
+          0);
   CHECK(log_a != ReadText(c.File("walk.lcmlog")));
 }
 
@@ -434,12 +438,14 @@ TEST_CASE("Video errors: a missing ffmpeg or an unwritable path is one clear lin
   CHECK(std::count(no_ffmpeg.err.begin(), no_ffmpeg.err.end(), '\n') == 1);
   // The log written before the video failed is complete and readable.
   const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
-  CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
-            log, naowalk::lcm_io::kParamsChannel).size() == 1);
+  CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(log, naowalk::lcm_io::kParamsChannel)
+            .size() == 1);
   // With ffmpeg the same walk records its video, and PNG frames on request.
-  const Run recorded = Naowalk(
-      dir, WalkArgs(dir, video + " --camera side --width 320 --height 240 --fps 10 --fov 50 "
-                                 "--frames '" + dir.File("frames") + "'"));
+  const Run recorded =
+      Naowalk(dir, WalkArgs(dir, video +
+                                     " --camera side --width 320 --height 240 --fps 10 --fov 50 "
+                                     "--frames '" +
+                                     dir.File("frames") + "'"));
   INFO(recorded.err);
   CHECK(recorded.exit_code == 0);
   CHECK(std::filesystem::file_size(dir.File("walk.mp4")) > 1000);
@@ -451,9 +457,10 @@ TEST_CASE("Video errors: a missing ffmpeg or an unwritable path is one clear lin
   CHECK(frames == 31);
   // The live video and `naowalk render` of its log draw through one frame builder: the same
   // camera and size give the same pictures, byte for byte.
-  const Run rerendered = Naowalk(
-      dir, "render --log '" + dir.File("walk.lcmlog") + "' --camera side --width 320 --height 240 "
-           "--fps 10 --fov 50 --frames '" + dir.File("rerendered") + "'");
+  const Run rerendered = Naowalk(dir, "render --log '" + dir.File("walk.lcmlog") +
+                                          "' --camera side --width 320 --height 240 "
+                                          "--fps 10 --fov 50 --frames '" +
+                                          dir.File("rerendered") + "'");
   INFO(rerendered.err);
   REQUIRE(rerendered.exit_code == 0);
   for (int k = 0; k < frames; ++k) {
@@ -477,8 +484,8 @@ TEST_CASE("--config reads flags from TOML; flags on the command line win", "[wal
   CHECK(JsonNumber(summary, "steps_planned") == 2);
   CHECK(JsonNumber(summary, "duration_s") == Approx(2.4));  // two steps of the flag's ts
   const auto log = naowalk::lcm_io::ReadLog(dir.File("walk.lcmlog"));
-  const auto params = naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(
-      log, naowalk::lcm_io::kParamsChannel);
+  const auto params =
+      naowalk::lcm_io::DecodeChannel<naowalk::walk_params_t>(log, naowalk::lcm_io::kParamsChannel);
   REQUIRE(params.size() == 1);
   CHECK(params[0].speed_fraction == 0.7);
   CHECK_FALSE(params[0].measure);
@@ -491,8 +498,7 @@ TEST_CASE("--config reads flags from TOML; flags on the command line win", "[wal
   CHECK(bad.err.find("--stepz") != std::string::npos);
 }
 
-TEST_CASE("SIGINT during a walk leaves a log that decodes to its last complete message",
-          "[walk]") {
+TEST_CASE("SIGINT during a walk leaves a log that decodes to its last complete message", "[walk]") {
   TempDir dir("walk-sigint");
   const pid_t child = fork();
   REQUIRE(child >= 0);

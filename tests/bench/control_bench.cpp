@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "naowalk/control/plan_check.hpp"
 #include "naowalk/common/robot.hpp"
+#include "naowalk/control/plan_check.hpp"
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
 
@@ -60,10 +60,10 @@ struct Samples {
 };
 
 // `walks` runs of the whole plan after one warm-up run; every cycle's timing is kept.
-Samples RunIdealWalks(const naowalk::lipm::WalkPlan& plan, const control::ControllerOptions& options,
-                      const LegAngles& q_start, int walks) {
-  const int cycles =
-      static_cast<int>(std::floor(plan.Duration() / options.cycle_s + 1e-9)) + 1;
+Samples RunIdealWalks(const naowalk::lipm::WalkPlan& plan,
+                      const control::ControllerOptions& options, const LegAngles& q_start,
+                      int walks) {
+  const int cycles = static_cast<int>(std::floor(plan.Duration() / options.cycle_s + 1e-9)) + 1;
   Samples s;
   for (std::vector<double>* v : {&s.cycle, &s.lipm, &s.ik, &s.measure}) {
     v->reserve(static_cast<std::size_t>(walks * cycles));
@@ -123,12 +123,13 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  std::printf("naowalk control bench: WalkController without physics (ideal tracking, constant\n"
-              "standing FSRs), default walk (%d steps, %.2f s), %d walks; us per cycle\n"
-              "(shared 2-core machine, numbers are noisy)\n",
-              params.steps, plan.Duration(), walks);
-  std::printf("%-4s %-7s | %14s | %14s | %14s | %14s | %8s %5s\n", "ik", "measure",
-              "cycle med/p99", "lipm med/p99", "ik med/p99", "measure med/p99", "iters", "fails");
+  std::printf(
+      "naowalk control bench: WalkController without physics (ideal tracking, constant\n"
+      "standing FSRs), default walk (%d steps, %.2f s), %d walks; us per cycle\n"
+      "(shared 2-core machine, numbers are noisy)\n",
+      params.steps, plan.Duration(), walks);
+  std::printf("%-4s %-7s | %14s | %14s | %14s | %14s | %8s %5s\n", "ik", "measure", "cycle med/p99",
+              "lipm med/p99", "ik med/p99", "measure med/p99", "iters", "fails");
   for (ik::IkMethod method : {ik::IkMethod::kLevenbergMarquardt, ik::IkMethod::kNewtonRaphson}) {
     for (bool measure : {false, true}) {
       control::ControllerOptions options;
@@ -157,9 +158,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     const std::string summary = out + "/summary.json";
-    std::printf("naowalk walk --quiet (lm, measure on, with Bullet): cycle_us_median %.2f, "
-                "cycle_us_p99 %.2f\n",
-                SummaryNumber(summary, "cycle_us_median"), SummaryNumber(summary, "cycle_us_p99"));
+    std::printf(
+        "naowalk walk --quiet (lm, measure on, with Bullet): cycle_us_median %.2f, "
+        "cycle_us_p99 %.2f\n",
+        SummaryNumber(summary, "cycle_us_median"), SummaryNumber(summary, "cycle_us_p99"));
   }
   return 0;
 }

@@ -11,12 +11,12 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <memory>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <string>
@@ -269,10 +269,9 @@ int main() {
       ni::IkMethod method;
       bool limits;
     };
-    const Variant variants[] = {
-        {"LM, joint limits off", ni::IkMethod::kLevenbergMarquardt, false},
-        {"LM, joint limits on ", ni::IkMethod::kLevenbergMarquardt, true},
-        {"NR                  ", ni::IkMethod::kNewtonRaphson, false}};
+    const Variant variants[] = {{"LM, joint limits off", ni::IkMethod::kLevenbergMarquardt, false},
+                                {"LM, joint limits on ", ni::IkMethod::kLevenbergMarquardt, true},
+                                {"NR                  ", ni::IkMethod::kNewtonRaphson, false}};
     for (const Variant& variant : variants) {
       ni::FootToFootIk ik;
       ni::IkOptions options;
@@ -289,8 +288,7 @@ int main() {
           const auto start = Clock::now();
           const ni::IkResult result =
               ik.Solve(w.support, X_S_torso, X_S_swing, q, variant.method, options);
-          const double us =
-              std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+          const double us = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
           if (n > 0) {  // sample 0 is the cold start from bent knees
             micros.push_back(us);
             iterations.push_back(result.iterations);

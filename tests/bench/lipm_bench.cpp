@@ -19,7 +19,7 @@ constexpr int kBatches = 41;
 constexpr int kCallsPerBatch = 100000;
 
 struct Timing {
-  double median_ns;   // median over kBatches of the ns per call
+  double median_ns;  // median over kBatches of the ns per call
   long allocations;  // operator new calls inside the timed loops
 };
 
@@ -57,9 +57,9 @@ int main() {
     const char* name;
     double ts, td;
   };
-  for (const Case& c : {Case{"defaults (ts 1.5, td 0.75)", 1.5, 0.75},
-                        Case{"paper (ts 7.5, td 3.75)", 7.5, 3.75},
-                        Case{"extreme (ts 300, td 20)", 300.0, 20.0}}) {
+  for (const Case& c :
+       {Case{"defaults (ts 1.5, td 0.75)", 1.5, 0.75}, Case{"paper (ts 7.5, td 3.75)", 7.5, 3.75},
+        Case{"extreme (ts 300, td 20)", 300.0, 20.0}}) {
     naowalk::lipm::WalkParams params;
     params.ts = c.ts;
     params.td = c.td;

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/model/standing_pose.hpp"
+#include "naowalk/sim/nao_sim.hpp"
 
 namespace {
 
@@ -41,9 +41,8 @@ void WritePose(const std::string& path, const naowalk::sim::NaoSim& sim) {
   out.precision(17);
   const Iso3 X = sim.Truth().X_W_torso;
   const Quat q(X.linear());
-  out << "torso " << X.translation().x() << " " << X.translation().y() << " "
-      << X.translation().z() << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w()
-      << "\n";
+  out << "torso " << X.translation().x() << " " << X.translation().y() << " " << X.translation().z()
+      << " " << q.x() << " " << q.y() << " " << q.z() << " " << q.w() << "\n";
   const auto& model = sim.Model();
   const std::vector<double> angles = sim.JointAngles();
   for (size_t j = 0; j < model.joints.size(); ++j) {
@@ -99,9 +98,10 @@ int main(int argc, char** argv) {
   options.solver_iterations = s.iterations;
   const std::string pose_path = NAOWALK_BUILD_DIR "/sim_bench_pose.txt";
   const Measured ours = MeasureStanding(options, s, &pose_path);
-  std::printf("naowalk NaoSim: standing NAO, %d steps of %.0f ms, %d solver iterations "
-              "(%d joint-row pass(es), hard rows last)\n",
-              s.steps, options.dt * 1e3, options.solver_iterations, options.joint_row_passes);
+  std::printf(
+      "naowalk NaoSim: standing NAO, %d steps of %.0f ms, %d solver iterations "
+      "(%d joint-row pass(es), hard rows last)\n",
+      s.steps, options.dt * 1e3, options.solver_iterations, options.joint_row_passes);
   std::printf("  median %.1f us/step, real-time factor %.1f, fallen %s\n", ours.median_us,
               options.dt * 1e6 / ours.median_us, ours.fallen ? "yes" : "no");
   // The same world with Bullet's own multibody solver (the extra hard-row pass is naowalk's).
@@ -109,9 +109,10 @@ int main(int argc, char** argv) {
   reference.reference_solver = true;
   reference.hard_joint_rows_last = false;
   const Measured bullet = MeasureStanding(reference, s, nullptr);
-  std::printf("Bullet's btMultiBodyConstraintSolver on the same world: median %.1f us/step, "
-              "real-time factor %.1f, fallen %s\n",
-              bullet.median_us, options.dt * 1e6 / bullet.median_us, bullet.fallen ? "yes" : "no");
+  std::printf(
+      "Bullet's btMultiBodyConstraintSolver on the same world: median %.1f us/step, "
+      "real-time factor %.1f, fallen %s\n",
+      bullet.median_us, options.dt * 1e6 / bullet.median_us, bullet.fallen ? "yes" : "no");
   std::printf("ratio Bullet's solver / naowalk's solver time per step: %.2f\n",
               bullet.median_us / ours.median_us);
   if (!s.peer) return 0;
@@ -120,8 +121,8 @@ int main(int argc, char** argv) {
   command << s.python << " " << NAOWALK_SOURCE_DIR "/tests/bench/sim_bench_pybullet.py"
           << " --urdf " << options.urdf_path << " --pose " << pose_path << " --dt " << options.dt
           << " --iterations " << options.solver_iterations << " --residual "
-          << options.solver_residual << " --friction " << options.friction << " --steps "
-          << s.steps << " --warmup " << s.warmup;
+          << options.solver_residual << " --friction " << options.friction << " --steps " << s.steps
+          << " --warmup " << s.warmup;
   std::fflush(stdout);
   FILE* peer = popen(command.str().c_str(), "r");
   if (peer == nullptr) {

@@ -79,8 +79,8 @@ int main() {
     sink = sink + stability::Measure(p, s.forces, options).margin_m;
   });
   const double cop_ns = MedianNsPerCall(samples, [&](const Sample& s) {
-    sink = sink + stability::CenterOfPressure(
-                      s.p_S_sensors, std::span<const double>(s.forces.data(), kFsrCount))
+    sink = sink + stability::CenterOfPressure(s.p_S_sensors,
+                                              std::span<const double>(s.forces.data(), kFsrCount))
                       .p_cop.x();
   });
   const double hull_ns = MedianNsPerCall(samples, [&](const Sample& s) {

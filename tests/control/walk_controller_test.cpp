@@ -110,9 +110,8 @@ TEST_CASE("WalkController on NaoSim: warm start, commands, support chain and FK 
     REQUIRE(r.q_command[kHipYawPitch] == r.q_command[kJointsPerLeg + kHipYawPitch]);
     const PoseErrors errors =
         ComputePoseErrors(r.desired, kinematics::FootToFootFk(r.sample.support, r.q_command));
-    INFO("torso " << errors.torso_position_m << " m, " << errors.torso_angle_rad
-                  << " rad; swing " << errors.swing_position_m << " m, "
-                  << errors.swing_angle_rad << " rad");
+    INFO("torso " << errors.torso_position_m << " m, " << errors.torso_angle_rad << " rad; swing "
+                  << errors.swing_position_m << " m, " << errors.swing_angle_rad << " rad");
     REQUIRE(Within(errors, options.accept));
 
     if (k > 0 && r.sample.support != log[k - 1].record.sample.support) {

@@ -14,7 +14,8 @@ using naowalk::stability::MarginStatus;
 namespace {
 
 // A measured cycle with this margin (status kOk), IK effort and controller time.
-CycleRecord Measured(double margin_m, bool ik_ok = true, int iterations = 3, double cycle_us = 0.0) {
+CycleRecord Measured(double margin_m, bool ik_ok = true, int iterations = 3,
+                     double cycle_us = 0.0) {
   CycleRecord record;
   record.stability.status = MarginStatus::kOk;
   record.stability.margin_m = margin_m;

@@ -10,8 +10,8 @@
 #include "kinematics/kinematics_test_support.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
-#include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/lipm/walk_params.hpp"
+#include "naowalk/lipm/walk_plan.hpp"
 
 namespace nk = naowalk::kinematics;
 namespace ni = naowalk::ik;
@@ -90,8 +90,7 @@ RoundTripStats RoundTrips(ni::IkMethod method, const ni::IkOptions& options) {
     const auto [position_error, rotation_error] = PoseErrors(support, result.q, target);
     stats.successes += position_error < 1e-8 && rotation_error < 1e-8 ? 1 : 0;
   }
-  std::printf("ik round trips %s%s: success %.2f %%, mean iterations %.1f\n",
-              ni::ToString(method),
+  std::printf("ik round trips %s%s: success %.2f %%, mean iterations %.1f\n", ni::ToString(method),
               method == ni::IkMethod::kLevenbergMarquardt && !options.respect_joint_limits
                   ? " (joint limits off)"
                   : "",
@@ -101,8 +100,7 @@ RoundTripStats RoundTrips(ni::IkMethod method, const ni::IkOptions& options) {
 
 }  // namespace
 
-TEST_CASE("Levenberg-Marquardt round trips: >= 99 % within 1e-8 m and rad, inside limits",
-          "[ik]") {
+TEST_CASE("Levenberg-Marquardt round trips: >= 99 % within 1e-8 m and rad, inside limits", "[ik]") {
   const RoundTripStats stats = RoundTrips(ni::IkMethod::kLevenbergMarquardt, ni::IkOptions{});
   REQUIRE(stats.successes >= 9900);
   REQUIRE(stats.outside_limits == 0);
@@ -277,9 +275,8 @@ TEST_CASE("FootToFootIk::Solve rejects non-finite inputs and non-rotations", "[i
                     naowalk::InputError);
   Iso3 scaled = Iso3::Identity();
   scaled.linear() *= 1.1;
-  REQUIRE_THROWS_AS(
-      ik.Solve(Foot::kLeft, Iso3::Identity(), scaled, LegAngles::Zero(), lm, options),
-      naowalk::InputError);
+  REQUIRE_THROWS_AS(ik.Solve(Foot::kLeft, Iso3::Identity(), scaled, LegAngles::Zero(), lm, options),
+                    naowalk::InputError);
   Iso3 mirrored = Iso3::Identity();
   mirrored.linear()(1, 1) = -1.0;
   REQUIRE_THROWS_AS(
@@ -311,15 +308,17 @@ TEST_CASE("Task weights: a low swing-orientation weight keeps positions exact wh
   const ni::IkOptions even;
   ni::IkOptions tilt;
   tilt.weights.swing_orientation = 0.05;
-  const ni::IkResult even_result = ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, even);
-  const ni::IkResult tilt_result = ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, tilt);
+  const ni::IkResult even_result =
+      ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, even);
+  const ni::IkResult tilt_result =
+      ik.Solve(w.support, target.X_S_torso, target.X_S_swing, q0, lm, tilt);
   REQUIRE(even_result.status == ni::IkStatus::kLocalMinimum);  // blocked by a limit
   REQUIRE(WithinLimits(tilt_result.q));
   const auto [even_position, even_rotation] = PoseErrors(w.support, even_result.q, target);
   const auto [tilt_position, tilt_rotation] = PoseErrors(w.support, tilt_result.q, target);
-  CHECK(even_position > 1e-3);            // equal weights give up millimetres of position
+  CHECK(even_position > 1e-3);  // equal weights give up millimetres of position
   CHECK(tilt_position < even_position / 5.0);
-  CHECK(tilt_rotation > even_rotation);   // ... and the lifted foot tilts instead
+  CHECK(tilt_rotation > even_rotation);  // ... and the lifted foot tilts instead
   CHECK(tilt_rotation < 0.21);
 
   ni::IkOptions bad;

@@ -64,8 +64,7 @@ TEST_CASE("Newton-Raphson stops with kSingular on a stretched arm", "[ik]") {
   PlanarArm arm;
   arm.target << 0.1, 0.1;
   Eigen::Vector2d x(0.3, 0.0);  // elbow straight: rank 1
-  const ni::SolverOutcome outcome =
-      ni::SolveNewtonRaphson(arm, x, ni::NewtonRaphsonOptions{});
+  const ni::SolverOutcome outcome = ni::SolveNewtonRaphson(arm, x, ni::NewtonRaphsonOptions{});
   REQUIRE(outcome.status == ni::IkStatus::kSingular);
   REQUIRE(outcome.iterations == 0);
   REQUIRE(x.allFinite());
@@ -95,8 +94,9 @@ TEST_CASE("Levenberg-Marquardt with a box never leaves it", "[ik]") {
   REQUIRE(x(1) == box.upper(1));  // pinned at the elbow limit
   // Without the box the same start reaches the target.
   Eigen::Vector2d free_x(2.0, 3.0);
-  REQUIRE(ni::SolveLevenbergMarquardt(arm, free_x, ni::LevenbergMarquardtOptions{}, nullptr)
-              .status == ni::IkStatus::kConverged);
+  REQUIRE(
+      ni::SolveLevenbergMarquardt(arm, free_x, ni::LevenbergMarquardtOptions{}, nullptr).status ==
+      ni::IkStatus::kConverged);
 }
 
 TEST_CASE("Solve passes the box to Levenberg-Marquardt only when asked", "[ik]") {

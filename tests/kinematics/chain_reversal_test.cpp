@@ -33,8 +33,8 @@ double WorstReversalError(const nk::DhChain& dh, std::uint64_t seed) {
   for (int s = 0; s < 1000; ++s) {
     const Eigen::VectorXd q = RandomVector(rng, n, -3.2, 3.2);
     const Eigen::VectorXd q_reversed = q.reverse();
-    worst = std::max(worst, MaxAbsDiff(Fk(reversed, q_reversed).matrix(),
-                                       Fk(dh, q).inverse().matrix()));
+    worst = std::max(worst,
+                     MaxAbsDiff(Fk(reversed, q_reversed).matrix(), Fk(dh, q).inverse().matrix()));
   }
   return worst;
 }
@@ -53,13 +53,11 @@ TEST_CASE("Moving the first link into the base keeps the FK (eq. 75)", "[kinemat
   }
 }
 
-TEST_CASE("The reversed chain's FK is the inverse of the original's (eqs. 69-75)",
-          "[kinematics]") {
+TEST_CASE("The reversed chain's FK is the inverse of the original's (eqs. 69-75)", "[kinematics]") {
   auto rng = SeededRng(41);
   for (int n = 1; n <= 8; ++n) {
     INFO(n << " joints");
-    REQUIRE(WorstReversalError(RandomDhChain(rng, n), 42 + static_cast<std::uint64_t>(n)) <
-            1e-12);
+    REQUIRE(WorstReversalError(RandomDhChain(rng, n), 42 + static_cast<std::uint64_t>(n)) < 1e-12);
   }
   for (const Foot foot : {Foot::kLeft, Foot::kRight}) {
     INFO(naowalk::Name(foot) << " leg");

@@ -25,9 +25,9 @@ TEST_CASE("ToChain is static base, DH joints, static end, one end effector", "[k
   const Eigen::VectorXd q = RandomVector(rng, 5, -3.0, 3.0);
   nk::ForwardKinematics(chain, q, data);
   REQUIRE(MaxAbsDiff(nk::EndEffectorPose(chain, data, 0).matrix(),
-                     (dh.base * nk::ExplicitForwardKinematics({naowalk::Iso3::Identity(), dh.joints,
-                                                               naowalk::Iso3::Identity()},
-                                                              q) *
+                     (dh.base *
+                      nk::ExplicitForwardKinematics(
+                          {naowalk::Iso3::Identity(), dh.joints, naowalk::Iso3::Identity()}, q) *
                       dh.end)
                          .matrix()) < 1e-13);
 }

@@ -18,10 +18,9 @@ TEST_CASE("DhTransform is RotX(alpha) TransX(a) RotZ(theta) TransZ(d) (eq. 52)",
     const double alpha = Uniform(rng, -4.0, 4.0);
     const double d = Uniform(rng, -0.2, 0.2);
     const double theta = Uniform(rng, -4.0, 4.0);
-    const Iso3 expected = Eigen::AngleAxisd(alpha, Vec3::UnitX()) *
-                          Eigen::Translation3d(a, 0.0, 0.0) *
-                          Eigen::AngleAxisd(theta, Vec3::UnitZ()) *
-                          Eigen::Translation3d(0.0, 0.0, d);
+    const Iso3 expected =
+        Eigen::AngleAxisd(alpha, Vec3::UnitX()) * Eigen::Translation3d(a, 0.0, 0.0) *
+        Eigen::AngleAxisd(theta, Vec3::UnitZ()) * Eigen::Translation3d(0.0, 0.0, d);
     const Iso3 T = nk::DhTransform(a, alpha, d, theta);
     REQUIRE(MaxAbsDiff(T.matrix(), expected.matrix()) < 1e-15);
   }

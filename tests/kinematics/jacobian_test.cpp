@@ -53,8 +53,7 @@ TEST_CASE("Leg Jacobians match central finite differences (eqs. 57, 61)", "[kine
   for (const Foot foot : {Foot::kLeft, Foot::kRight}) {
     INFO(naowalk::Name(foot) << " leg");
     REQUIRE(WorstRelativeError(nk::LegChain(foot), 20) < 1e-6);
-    REQUIRE(WorstRelativeError(nk::ToChain(nk::ReverseDhChain(nk::LegDhChain(foot))), 21) <
-            1e-6);
+    REQUIRE(WorstRelativeError(nk::ToChain(nk::ReverseDhChain(nk::LegDhChain(foot))), 21) < 1e-6);
   }
 }
 

@@ -115,8 +115,7 @@ TEST_CASE("Foot-to-foot variables map to every leg joint once, HipYawPitch share
       seen.insert(nk::FootToFootLegIndex(support, k));
     }
     REQUIRE(seen.size() == 11);
-    REQUIRE(seen.count(naowalk::LegOffset(naowalk::Other(support)) + naowalk::kHipYawPitch) ==
-            0);
+    REQUIRE(seen.count(naowalk::LegOffset(naowalk::Other(support)) + naowalk::kHipYawPitch) == 0);
     REQUIRE(nk::FootToFootLegIndex(support, 0) ==
             naowalk::LegOffset(support) + naowalk::kAnkleRoll);
     REQUIRE_THROWS_AS(nk::FootToFootLegIndex(support, 11), naowalk::InputError);

@@ -59,9 +59,8 @@ TEST_CASE("Quaternion round trip for random rotations", "[kinematics]") {
 
 TEST_CASE("Quaternion round trip at angles near 0 and near pi", "[kinematics]") {
   auto rng = SeededRng(3);
-  const std::vector<double> angles = {0.0,        1e-15,          1e-12,           1e-8,
-                                      1e-4,       kPi - 1e-4,     kPi - 1e-8,      kPi - 1e-12,
-                                      kPi - 1e-15, kPi};
+  const std::vector<double> angles = {0.0,        1e-15,      1e-12,       1e-8,        1e-4,
+                                      kPi - 1e-4, kPi - 1e-8, kPi - 1e-12, kPi - 1e-15, kPi};
   std::vector<Vec3> axes = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), Vec3(1, 1, 1),
                             Vec3(-1, 2, 0.5)};
   for (int n = 0; n < 200; ++n) {

@@ -29,8 +29,8 @@ template <class Msg>
 Received<Msg> RoundTrip(LcmPublisher& publisher, std::string_view channel,
                         const std::vector<Msg>& sent) {
   Received<Msg> received;
-  lcm::Subscription* subscription = publisher.lcm().subscribe(
-      std::string(channel), &Received<Msg>::Handle, &received);
+  lcm::Subscription* subscription =
+      publisher.lcm().subscribe(std::string(channel), &Received<Msg>::Handle, &received);
   for (const Msg& msg : sent) {
     naowalk::lcm_io::Publish(publisher, channel, msg);
     REQUIRE(publisher.lcm().handleTimeout(1000) > 0);
@@ -90,6 +90,5 @@ TEST_CASE("Every naowalk type survives a round trip through LCM memq://", "[lcm_
 
 TEST_CASE("LcmPublisher rejects a URL LCM cannot open, naming it", "[lcm_io]") {
   REQUIRE_THROWS_AS(LcmPublisher("nosuchprovider://x"), naowalk::InputError);
-  REQUIRE_THROWS_WITH(LcmPublisher("nosuchprovider://x"),
-                      Catch::Contains("nosuchprovider://x"));
+  REQUIRE_THROWS_WITH(LcmPublisher("nosuchprovider://x"), Catch::Contains("nosuchprovider://x"));
 }

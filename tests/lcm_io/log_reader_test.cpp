@@ -64,14 +64,14 @@ TEST_CASE("A truncated log is an error naming the file, or its complete events o
   const auto whole = FileBytes(path);
   const std::size_t last_start = ends[ends.size() - 2];
   // Cut inside the sync word, inside the header, inside the channel name, inside the data.
-  const std::size_t cut_at = GENERATE_COPY(last_start + 2, last_start + 20, last_start + 30,
-                                           ends.back() - 1);
+  const std::size_t cut_at =
+      GENERATE_COPY(last_start + 2, last_start + 20, last_start + 30, ends.back() - 1);
   WriteBytes(path, {whole.begin(), whole.begin() + static_cast<std::ptrdiff_t>(cut_at)});
 
   REQUIRE_THROWS_AS(ReadLog(path), LogError);
-  REQUIRE_THROWS_WITH(ReadLog(path), Catch::Contains(path) && Catch::Contains("truncated") &&
-                                         Catch::Contains(std::to_string(ends.size() - 1) +
-                                                         " complete events"));
+  REQUIRE_THROWS_WITH(ReadLog(path),
+                      Catch::Contains(path) && Catch::Contains("truncated") &&
+                          Catch::Contains(std::to_string(ends.size() - 1) + " complete events"));
   const auto log = ReadLog(path, TruncatedTail::kIgnore);
   CHECK(log.events.size() == ends.size() - 1);
   CHECK(log.truncated_bytes == static_cast<std::int64_t>(cut_at - last_start));
@@ -121,8 +121,7 @@ TEST_CASE("Decoding an event as the wrong type names channel and type", "[lcm_io
                     LogError);
   REQUIRE_THROWS_WITH(
       naowalk::lcm_io::DecodeChannel<naowalk::stability_t>(log, "NAOWALK_STATE"),
-      Catch::Contains("NAOWALK_STATE") && Catch::Contains("stability_t") &&
-          Catch::Contains(path));
+      Catch::Contains("NAOWALK_STATE") && Catch::Contains("stability_t") && Catch::Contains(path));
   CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, "NAOWALK_STATE").size() ==
         kCycles);
 }

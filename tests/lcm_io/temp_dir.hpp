@@ -1,11 +1,12 @@
 #pragma once
 // A fresh folder per test under the system temp folder, removed at the end of the test.
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace naowalk::testing {
@@ -38,7 +39,8 @@ inline std::vector<unsigned char> FileBytes(const std::string& path) {
 // Replaces the content of a file.
 inline void WriteBytes(const std::string& path, const std::vector<unsigned char>& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace naowalk::testing

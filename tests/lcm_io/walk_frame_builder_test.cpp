@@ -48,8 +48,7 @@ TEST_CASE("the plan frame lies on the floor between the soles, along their mean 
   CHECK(std::atan2(X.linear()(1, 0), X.linear()(0, 0)) == Approx(0.6));
 }
 
-TEST_CASE("a frame places the logged robot and its footprints under the first stance",
-          "[lcm_io]") {
+TEST_CASE("a frame places the logged robot and its footprints under the first stance", "[lcm_io]") {
   const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   const lipm::WalkPlan plan(lipm::WalkParams{});
   WalkFrameBuilder builder(model, plan);

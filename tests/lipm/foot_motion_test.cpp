@@ -47,10 +47,10 @@ TEST_CASE("Swing forward motion is the cubic of eqs. 36, 47 and 48", "[lipm]") {
 
 TEST_CASE("Swing forward motion meets eqs. 32-35: rest at both ends", "[lipm]") {
   const double sx = 0.035, ts = 1.5;
-  CHECK(SwingForward(-sx, 3 * sx, ts, 0).p == -sx);             // eq. 32
-  CHECK(SwingForward(-sx, 3 * sx, ts, 0).v == 0);               // eq. 33
+  CHECK(SwingForward(-sx, 3 * sx, ts, 0).p == -sx);                   // eq. 32
+  CHECK(SwingForward(-sx, 3 * sx, ts, 0).v == 0);                     // eq. 33
   CHECK(Diff(SwingForward(-sx, 3 * sx, ts, ts).p, 3 * sx) <= 1e-16);  // eq. 34
-  CHECK(SwingForward(-sx, 3 * sx, ts, ts).v == 0);              // eq. 35
+  CHECK(SwingForward(-sx, 3 * sx, ts, ts).v == 0);                    // eq. 35
   // Outside [0, ts] the foot rests at the nearer end.
   CHECK(SwingForward(-sx, 3 * sx, ts, -1).p == -sx);
   CHECK(Diff(SwingForward(-sx, 3 * sx, ts, ts + 1).p, 3 * sx) <= 1e-16);
@@ -64,8 +64,8 @@ TEST_CASE("Swing height is eq. 38 with its maximum zm at ts / 2 (eq. 31)", "[lip
       double highest = 0;
       for (int i = 0; i <= 1000; ++i) {
         const double u = ts * i / 1000;
-        const double eq38 = 16 * zm / t4 * u * u * u * u - 32 * zm / t3 * u * u * u +
-                            16 * zm / t2 * u * u;
+        const double eq38 =
+            16 * zm / t4 * u * u * u * u - 32 * zm / t3 * u * u * u + 16 * zm / t2 * u * u;
         const double eq38_dot = 64 * zm / t4 * u * u * u - 96 * zm / t3 * u * u + 32 * zm / t2 * u;
         const AxisState z = SwingHeight(zm, ts, u);
         INFO("zm " << zm << " ts " << ts << " u " << u);

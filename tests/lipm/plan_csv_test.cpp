@@ -78,7 +78,7 @@ TEST_CASE("The CSV has one row per sample, each equal to WalkPlan::Sample", "[li
       REQUIRE(std::stoi(row[1]) == s.step);
       REQUIRE(row[2] == Name(s.phase));
       REQUIRE(row[3] == naowalk::Name(s.support));
-      const Vec3 columns[] = {s.p_W_torso, s.p_W_swing,   s.v_W_torso, s.v_W_swing,
+      const Vec3 columns[] = {s.p_W_torso,   s.p_W_swing, s.v_W_torso, s.v_W_swing,
                               s.p_W_support, s.p_S_torso, s.p_S_swing};
       for (int c = 0; c < 7; ++c) {
         for (int k = 0; k < 3; ++k) {

@@ -49,8 +49,7 @@ double Omega(double zc, double g = 9.81) { return std::sqrt(g / zc); }
 
 }  // namespace
 
-TEST_CASE("Single support equals the naive eqs. 16-18 where those are well conditioned",
-          "[lipm]") {
+TEST_CASE("Single support equals the naive eqs. 16-18 where those are well conditioned", "[lipm]") {
   for (double ts : {0.05, 0.3, 1.5, 3.0}) {
     for (double td : {0.0, 0.02, 0.75, 3.75, 20.0}) {
       for (double zc : {0.25, 0.31}) {
@@ -70,8 +69,8 @@ TEST_CASE("Single support equals the naive eqs. 16-18 where those are well condi
               const double u = ts * i / 40;
               const AxisState got =
                   forward ? fwd.At(Phase::kSingleSupport, u) : side.At(Phase::kSingleSupport, u);
-              INFO("forward " << forward << " ts " << ts << " td " << td << " zc " << zc
-                              << " s " << s << " u " << u);
+              INFO("forward " << forward << " ts " << ts << " td " << td << " zc " << zc << " s "
+                              << s << " u " << u);
               REQUIRE(std::abs(got.p - static_cast<double>(naive.P(u))) <= tol_p);
               REQUIRE(std::abs(got.v - static_cast<double>(naive.V(u))) <= tol_v);
             }
@@ -160,8 +159,8 @@ TEST_CASE("Appendix A: for high ts and low td the stable form beats the naive on
             forward ? TorsoForward(omega, ts, td, s).At(Phase::kSingleSupport, ts)
                     : TorsoSideways(omega, ts, td, s).At(Phase::kSingleSupport, ts);
         const double stable_error = std::abs(stable.p - p_end);
-        INFO("forward " << forward << " ts " << ts << " td " << td << " naive error "
-                        << naive_error << " stable error " << stable_error);
+        INFO("forward " << forward << " ts " << ts << " td " << td << " naive error " << naive_error
+                        << " stable error " << stable_error);
         CHECK(stable_error <= 1e-15);
         CHECK(naive_error > 1e-9);
         CHECK(naive_error > 1e4 * stable_error);

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <memory>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <vector>
 
-#include "naowalk/common/error.hpp"
 #include "allocation_counter.hpp"
+#include "naowalk/common/error.hpp"
 #include "test_support.hpp"
 
 using naowalk::Foot;
@@ -78,10 +78,10 @@ Oracle MakeOracle(const WalkParams& p) {
   const LD den_y = 2 * tc * (gamma + 1) + p.td * (gamma - 1);
   Oracle o;
   o.omega = static_cast<double>(omega);
-  o.alpha_x = static_cast<double>(2 * p.sx * (gamma + 1) / den_x);      // eq. 24
-  o.beta_x = static_cast<double>(p.sx * p.td * (gamma + 1) / den_x);    // eq. 23
-  o.alpha_y = static_cast<double>(2 * s_y * (gamma - 1) / den_y);       // eq. 25
-  o.beta_y = static_cast<double>(s_y * p.td * (gamma - 1) / den_y);     // eq. 26
+  o.alpha_x = static_cast<double>(2 * p.sx * (gamma + 1) / den_x);    // eq. 24
+  o.beta_x = static_cast<double>(p.sx * p.td * (gamma + 1) / den_x);  // eq. 23
+  o.alpha_y = static_cast<double>(2 * s_y * (gamma - 1) / den_y);     // eq. 25
+  o.beta_y = static_cast<double>(s_y * p.td * (gamma - 1) / den_y);   // eq. 26
   o.alpha_x0 = static_cast<double>(2 * p.sx * (gamma + 1) / (2 * tc * (gamma - 1)));
   o.alpha_y0 = static_cast<double>(2 * s_y * (gamma - 1) / (2 * tc * (gamma + 1)));
   // Eq. 16 with td = 0 differentiated at u = ts / 2: s_x omega / sinh(omega ts / 2).
@@ -102,9 +102,7 @@ Paper ToPaper(const WalkSample& s, const WalkParams& p) {
           s.p_S_swing.cwiseProduct(mirror) + support, s.v_W_swing.cwiseProduct(mirror)};
 }
 
-bool IsSpecial(const WalkPlan& plan, int step) {
-  return step == 0 || step == plan.StepCount() - 1;
-}
+bool IsSpecial(const WalkPlan& plan, int step) { return step == 0 || step == plan.StepCount() - 1; }
 
 // World position of one foot in a sample.
 Vec3 FootPosition(const WalkSample& s, Foot foot) {
@@ -146,16 +144,16 @@ TEST_CASE("Normal steps meet eqs. 1-11 and 27-31 over the parameter grid", "[lip
         const double w = td / 2 * i / 4;
         const Paper a = at(Phase::kDoubleSupportStart, w);
         const Paper b = at(Phase::kDoubleSupportEnd, td / 2 + ts + w);
-        REQUIRE(Diff(a.torso.x(), o.alpha_x * w) <= kTol);                    // eqs. 2, 6
-        REQUIRE(Diff(a.v_torso.x(), o.alpha_x) <= kTol);                      // eq. 6
-        REQUIRE(Diff(a.torso.y(), o.alpha_y * w) <= kTol);                    // eqs. 7, 9
-        REQUIRE(Diff(a.v_torso.y(), o.alpha_y) <= kTol);                      // eq. 9
+        REQUIRE(Diff(a.torso.x(), o.alpha_x * w) <= kTol);                      // eqs. 2, 6
+        REQUIRE(Diff(a.v_torso.x(), o.alpha_x) <= kTol);                        // eq. 6
+        REQUIRE(Diff(a.torso.y(), o.alpha_y * w) <= kTol);                      // eqs. 7, 9
+        REQUIRE(Diff(a.v_torso.y(), o.alpha_y) <= kTol);                        // eq. 9
         REQUIRE(Diff(b.torso.x(), 2 * sx - o.beta_x + o.alpha_x * w) <= kTol);  // eqs. 4-6
-        REQUIRE(Diff(b.v_torso.x(), o.alpha_x) <= kTol);                      // eq. 6
-        REQUIRE(Diff(b.torso.y(), o.beta_y - o.alpha_y * w) <= kTol);         // eqs. 7, 8, 10
-        REQUIRE(Diff(b.v_torso.y(), -o.alpha_y) <= kTol);                     // eq. 10
-        REQUIRE(Diff(a.swing, Vec3(-sx, -sy, 0)) <= kTol);                    // eqs. 27, 29, 37
-        REQUIRE(Diff(b.swing, Vec3(3 * sx, -sy, 0)) <= kTol);                 // eqs. 28, 30, 37
+        REQUIRE(Diff(b.v_torso.x(), o.alpha_x) <= kTol);                        // eq. 6
+        REQUIRE(Diff(b.torso.y(), o.beta_y - o.alpha_y * w) <= kTol);           // eqs. 7, 8, 10
+        REQUIRE(Diff(b.v_torso.y(), -o.alpha_y) <= kTol);                       // eq. 10
+        REQUIRE(Diff(a.swing, Vec3(-sx, -sy, 0)) <= kTol);                      // eqs. 27, 29, 37
+        REQUIRE(Diff(b.swing, Vec3(3 * sx, -sy, 0)) <= kTol);                   // eqs. 28, 30, 37
         REQUIRE(Diff(a.v_swing, Vec3::Zero()) <= kTol);
         REQUIRE(Diff(b.v_swing, Vec3::Zero()) <= kTol);
       }
@@ -193,10 +191,10 @@ TEST_CASE("The first and last steps meet eqs. 39-48 over the parameter grid", "[
       auto at = [&](int step, double tau) {
         return ToPaper(plan.SampleStep(step, Phase::kSingleSupport, tau), p);
       };
-      CHECK(Diff(at(0, 0).torso.x(), sx) <= kTol);          // eq. 39
-      CHECK(Diff(at(0, ts).torso.x(), 2 * sx) <= kTol);     // eq. 40
-      CHECK(Diff(at(0, 0).swing.x(), sx) <= kTol);          // eq. 41
-      CHECK(Diff(at(0, ts).swing.x(), 3 * sx) <= kTol);     // eq. 42
+      CHECK(Diff(at(0, 0).torso.x(), sx) <= kTol);           // eq. 39
+      CHECK(Diff(at(0, ts).torso.x(), 2 * sx) <= kTol);      // eq. 40
+      CHECK(Diff(at(0, 0).swing.x(), sx) <= kTol);           // eq. 41
+      CHECK(Diff(at(0, ts).swing.x(), 3 * sx) <= kTol);      // eq. 42
       CHECK(Diff(at(0, ts / 2).swing.x(), 2 * sx) <= kTol);  // eq. 47 at ts / 2
       CHECK(Diff(at(last, 0).torso.x(), 0) <= kTol);         // eq. 43
       CHECK(Diff(at(last, ts).torso.x(), sx) <= kTol);       // eq. 44
@@ -211,7 +209,7 @@ TEST_CASE("The first and last steps meet eqs. 39-48 over the parameter grid", "[
         CHECK(Diff(at(step, ts / 2).swing.z(), p.zm) <= kTol);  // eq. 31
         for (int i = 0; i <= 20; ++i) {
           const Paper s = at(step, ts * i / 20);
-          REQUIRE(Diff(s.swing.y(), -sy) <= kTol);  // eq. 37
+          REQUIRE(Diff(s.swing.y(), -sy) <= kTol);   // eq. 37
           REQUIRE(Diff(s.torso.z(), p.zc) <= kTol);  // eq. 11
         }
       }
@@ -312,8 +310,7 @@ TEST_CASE("The stated velocity jumps are real: first and last steps at the defau
   CHECK(plan.Sample(0).v_W_torso.y() > 0.3);
 }
 
-TEST_CASE("Single support obeys eqs. 14-15: RK4 from the phase's state (1e-7 relative)",
-          "[lipm]") {
+TEST_CASE("Single support obeys eqs. 14-15: RK4 from the phase's state (1e-7 relative)", "[lipm]") {
   // World frame: x'' = w^2 (x - b_x), y'' = omega^2 (y - b_y) with the base b at the support
   // sole, moved y_off outwards (s'_y of §2.4). w = omega in normal steps; w = omega / 2 in the
   // first and last steps, whose x is x_t at half speed (§2.4). The ODE is unstable (e^{omega t}),
@@ -378,8 +375,7 @@ TEST_CASE("Single support obeys eqs. 14-15: RK4 from the phase's state (1e-7 rel
   }
 }
 
-TEST_CASE("World frame, support frame (eqs. 76-79) and footsteps chain into one walk",
-          "[lipm]") {
+TEST_CASE("World frame, support frame (eqs. 76-79) and footsteps chain into one walk", "[lipm]") {
   for (const WalkParams& p : Grid(5)) {
     const WalkPlan plan(p);
     const int n = p.steps;

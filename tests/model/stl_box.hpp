@@ -16,12 +16,18 @@ inline void WriteStlBox(const std::string& path, const Vec3& half) {
                 (i & 4) ? half.z() : -half.z());
   };
   // Two triangles per face, counter-clockwise seen from outside.
-  const std::array<std::array<int, 3>, 12> triangles = {{{0, 2, 3}, {0, 3, 1},   // -z
-                                                         {4, 5, 7}, {4, 7, 6},   // +z
-                                                         {0, 1, 5}, {0, 5, 4},   // -y
-                                                         {2, 6, 7}, {2, 7, 3},   // +y
-                                                         {0, 4, 6}, {0, 6, 2},   // -x
-                                                         {1, 3, 7}, {1, 7, 5}}};  // +x
+  const std::array<std::array<int, 3>, 12> triangles = {{{0, 2, 3},
+                                                         {0, 3, 1},  // -z
+                                                         {4, 5, 7},
+                                                         {4, 7, 6},  // +z
+                                                         {0, 1, 5},
+                                                         {0, 5, 4},  // -y
+                                                         {2, 6, 7},
+                                                         {2, 7, 3},  // +y
+                                                         {0, 4, 6},
+                                                         {0, 6, 2},  // -x
+                                                         {1, 3, 7},
+                                                         {1, 7, 5}}};  // +x
   std::ofstream out(path);
   out << "solid box\n";
   for (const auto& t : triangles) {

@@ -49,8 +49,7 @@ TEST_CASE("mimic joints follow their master whatever their own entry says", "[mo
   const std::vector<double> resolved = ResolveMimics(model, q);
   CHECK(resolved[right] == 0.3);
   const std::vector<Iso3> X_T = LinkPoses(model, Iso3::Identity(), q);
-  const Mat3 expected =
-      Eigen::AngleAxisd(0.3, model.joints[right].axis).toRotationMatrix();
+  const Mat3 expected = Eigen::AngleAxisd(0.3, model.joints[right].axis).toRotationMatrix();
   CHECK(MaxAbsDiff(X_T[static_cast<size_t>(model.LinkIndex("RPelvis"))].linear(), expected) <
         1e-15);
 }

@@ -30,7 +30,8 @@ std::string SmallModel(const std::string& extra, const std::string& child_inerti
   <joint name="shoulder" type="revolute"><parent link="base"/><child link="arm"/>
     <origin xyz="0 0 0.1"/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" velocity="2" effort="3"/></joint>
-)" + extra + "</robot>\n";
+)" + extra +
+         "</robot>\n";
 }
 
 std::string ErrorOf(const std::string& xml, const std::string& base_dir = ".") {
@@ -70,8 +71,7 @@ TEST_CASE("sole, FSR and IMU frames sit where the layout says", "[model]") {
     const UrdfJoint& joint = model.joints[static_cast<size_t>(link.parent_joint)];
     CHECK(model.links[static_cast<size_t>(joint.parent_link)].name ==
           std::string(sole[0] == 'l' ? "l_ankle" : "r_ankle"));
-    CHECK(testing::MaxAbsDiff(joint.X_parent_joint.translation(), Vec3(0, 0, -kFootHeight)) ==
-          0.0);
+    CHECK(testing::MaxAbsDiff(joint.X_parent_joint.translation(), Vec3(0, 0, -kFootHeight)) == 0.0);
   }
   for (int i = 0; i < kFsrCount; ++i) {
     const int index = model.LinkIndex(kFsrNames[static_cast<size_t>(i)]);
@@ -161,8 +161,7 @@ TEST_CASE("malformed XML is reported as such", "[model]") {
 }
 
 TEST_CASE("a link without inertia is rejected by name", "[model]") {
-  CHECK_THAT(ErrorOf(SmallModel("", "")),
-             Catch::Contains("link 'arm' has no <inertial>"));
+  CHECK_THAT(ErrorOf(SmallModel("", "")), Catch::Contains("link 'arm' has no <inertial>"));
 }
 
 TEST_CASE("a mesh file that does not exist is rejected by name", "[model]") {

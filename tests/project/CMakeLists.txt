@@ -12,3 +12,8 @@ add_test(NAME test_project_render_without_bullet
 
 set_tests_properties(test_project_self_contained test_project_render_without_bullet
                      PROPERTIES LABELS project)
+
+# The C++ sources follow .clang-format: clang-format --dry-run -Werror on every *.cpp and *.hpp.
+add_test(NAME test_project_format
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(test_project_format PROPERTIES LABELS project)

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "naowalk/render/camera.hpp"
 #include "naowalk/model/standing_pose.hpp"
 #include "naowalk/model/urdf_kinematics.hpp"
 #include "naowalk/model/urdf_model.hpp"
+#include "naowalk/render/camera.hpp"
 
 namespace naowalk::testing {
 

@@ -25,7 +25,9 @@ double Volume(const TriangleMesh& mesh) {
 }
 
 using Key = std::tuple<long, long, long>;
-Key KeyOf(const V3& p) { return {std::lround(p.x() * 1e5), std::lround(p.y() * 1e5), std::lround(p.z() * 1e5)}; }
+Key KeyOf(const V3& p) {
+  return {std::lround(p.x() * 1e5), std::lround(p.y() * 1e5), std::lround(p.z() * 1e5)};
+}
 
 // Every directed edge (by vertex position) is matched by exactly one reversed edge: the surface is
 // closed and consistently wound. Zero-length edges are ignored.

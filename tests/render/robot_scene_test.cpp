@@ -13,6 +13,8 @@
 
 using naowalk::Iso3;
 using naowalk::Vec3;
+using naowalk::model::UrdfGeometry;
+using naowalk::model::UrdfVisual;
 using naowalk::render::Box;
 using naowalk::render::Camera;
 using naowalk::render::CameraMode;
@@ -21,8 +23,6 @@ using naowalk::render::Image;
 using naowalk::render::MeshFile;
 using naowalk::render::Shape;
 using naowalk::render::Sphere;
-using naowalk::model::UrdfGeometry;
-using naowalk::model::UrdfVisual;
 
 namespace {
 
@@ -43,9 +43,9 @@ Iso3 RandomPose(std::mt19937_64& rng) {
                                            naowalk::testing::Uniform(rng, -1, 1)))
                    .normalized()
                    .toRotationMatrix();
-  X.translation() = Vec3(naowalk::testing::Uniform(rng, -1, 1),
-                         naowalk::testing::Uniform(rng, -1, 1),
-                         naowalk::testing::Uniform(rng, 0, 1));
+  X.translation() =
+      Vec3(naowalk::testing::Uniform(rng, -1, 1), naowalk::testing::Uniform(rng, -1, 1),
+           naowalk::testing::Uniform(rng, 0, 1));
   return X;
 }
 
@@ -118,8 +118,7 @@ TEST_CASE("AddRobotShapes appends every visual of every link in order", "[render
   CHECK_THROWS_AS(naowalk::render::AddRobotShapes(model, too_few, shapes), naowalk::InputError);
 }
 
-TEST_CASE("The standing NAO's silhouette covers its projected links and nothing else",
-          "[render]") {
+TEST_CASE("The standing NAO's silhouette covers its projected links and nothing else", "[render]") {
   const auto model = naowalk::testing::LoadNao();
   const double torso_height = 0.31;
   const std::vector<Iso3> X_W_links = naowalk::testing::StandingLinkPoses(model, torso_height);

@@ -89,9 +89,9 @@ TEST_CASE("A sole's footprint is the sole outline box around its sole frame", "[
   auto rng = naowalk::testing::SeededRng(3);
   const naowalk::SoleOutline sole;
   for (int trial = 0; trial < 20; ++trial) {
-    const Iso3 X_W_sole = PlanarPose(naowalk::testing::Uniform(rng, -2, 2),
-                                     naowalk::testing::Uniform(rng, -2, 2),
-                                     naowalk::testing::Uniform(rng, -3, 3));
+    const Iso3 X_W_sole =
+        PlanarPose(naowalk::testing::Uniform(rng, -2, 2), naowalk::testing::Uniform(rng, -2, 2),
+                   naowalk::testing::Uniform(rng, -3, 3));
     for (const Foot foot : {Foot::kLeft, Foot::kRight}) {
       const naowalk::render::Footprint footprint =
           naowalk::render::SoleFootprint(foot, X_W_sole, sole);
@@ -156,8 +156,7 @@ TEST_CASE("SetWalkFrame puts footprints, AoS and CoPs in the world and keeps the
     CHECK(naowalk::testing::MaxAbsDiff(scene.polygons[0].vertices_W[i], v_W.head<2>()) < 1e-15);
   }
   REQUIRE(scene.markers.size() == 2);
-  CHECK(naowalk::testing::MaxAbsDiff(scene.markers[0].p_W, X_W_S * Vec3(0.035, 0.0, 0.0)) <
-        1e-15);
+  CHECK(naowalk::testing::MaxAbsDiff(scene.markers[0].p_W, X_W_S * Vec3(0.035, 0.0, 0.0)) < 1e-15);
   CHECK(scene.markers[0].style == naowalk::render::MarkerStyle::kDisc);
   CHECK(naowalk::testing::MaxAbsDiff(scene.markers[1].p_W, X_W_S * Vec3(-0.015, 0.02, 0.0)) <
         1e-15);
@@ -265,9 +264,9 @@ TEST_CASE("The following camera keeps the torso at the image centre", "[render]"
   options.width = 640;
   options.height = 360;
   const Vec3 p_W_torso(1.7, -0.3, 0.29);
-  for (const auto mode : {naowalk::render::CameraMode::kSide, naowalk::render::CameraMode::kFront,
-                          naowalk::render::CameraMode::kTop,
-                          naowalk::render::CameraMode::kThreeQuarter}) {
+  for (const auto mode :
+       {naowalk::render::CameraMode::kSide, naowalk::render::CameraMode::kFront,
+        naowalk::render::CameraMode::kTop, naowalk::render::CameraMode::kThreeQuarter}) {
     naowalk::render::CameraRig rig;
     rig.mode = mode;
     rig.distance = 1.4;

@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "model/stl_box.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/model/urdf_kinematics.hpp"
-#include "model/stl_box.hpp"
 #include "test_support.hpp"
 
 namespace naowalk::sim {
@@ -121,7 +121,8 @@ TEST_CASE("an STL box collides through assimp and rests at its half height", "[s
   <link name="crate">
     <inertial><mass value="0.5"/>
       <inertia ixx="3e-4" iyy="4e-4" izz="5e-4" ixy="0" ixz="0" iyz="0"/></inertial>
-    <collision><geometry><mesh filename=")" + path.string() + R"("/></geometry></collision>
+    <collision><geometry><mesh filename=")" +
+                          path.string() + R"("/></geometry></collision>
   </link>
 </robot>)";
   const model::UrdfModel model = model::ParseUrdfModel(xml, ".", "crate");
@@ -186,8 +187,7 @@ TEST_CASE("fixed and mimic joints have no motor", "[sim]") {
   BulletWorld world(model, WorldOptions{});
   CHECK_THROWS_WITH(world.SetJointMotor(model.JointIndex("RHipYawPitch"), 0, 0, 1, 0, 1),
                     Catch::Contains("'RHipYawPitch' has no motor"));
-  CHECK_THROWS_AS(world.SetJointMotor(model.JointIndex("l_sole_joint"), 0, 0, 1, 0, 1),
-                  InputError);
+  CHECK_THROWS_AS(world.SetJointMotor(model.JointIndex("l_sole_joint"), 0, 0, 1, 0, 1), InputError);
   CHECK_THROWS_AS(world.SetJointMotor(model.JointIndex("LKneePitch"), 0, 0, 0, 0, 1), InputError);
 }
 
@@ -201,8 +201,9 @@ TEST_CASE("bad world options are rejected by name", "[sim]") {
   CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("solver_iterations"));
   options = WorldOptions{};
   options.self_collision_links = {"LPelvis", "no_such_link"};
-  CHECK_THROWS_WITH(BulletWorld(model, options),
-                    Catch::Contains("self-collision link 'no_such_link' is not a link of the model"));
+  CHECK_THROWS_WITH(
+      BulletWorld(model, options),
+      Catch::Contains("self-collision link 'no_such_link' is not a link of the model"));
   options.self_collision_links = {"torso"};
   CHECK_THROWS_WITH(BulletWorld(model, options),
                     Catch::Contains("self-collision link 'torso' is part of the root body"));

@@ -24,12 +24,16 @@ std::string BlockWithArms(double lower, double upper, const std::string& mimic) 
   <link name="block"><inertial><mass value="100"/>
     <inertia ixx="1.7" iyy="1.7" izz="2.7" ixy="0" ixz="0" iyz="0"/></inertial>
     <collision><geometry><box size="0.4 0.4 0.2"/></geometry></collision></link>
-  <link name="arm">)" + arm_inertial + R"(</link>
-  <link name="other_arm">)" + arm_inertial + R"(</link>
+  <link name="arm">)" +
+         arm_inertial + R"(</link>
+  <link name="other_arm">)" +
+         arm_inertial + R"(</link>
   <joint name="pitch" type="revolute"><parent link="block"/><child link="arm"/>
-    <origin xyz="0 0.25 0.1"/><axis xyz="0 1 0"/>)" + limit + R"(</joint>
+    <origin xyz="0 0.25 0.1"/><axis xyz="0 1 0"/>)" +
+         limit + R"(</joint>
   <joint name="other_pitch" type="revolute"><parent link="block"/><child link="other_arm"/>
-    <origin xyz="0 -0.25 0.1"/><axis xyz="0 1 0"/>)" + limit + mimic + R"(</joint>
+    <origin xyz="0 -0.25 0.1"/><axis xyz="0 1 0"/>)" +
+         limit + mimic + R"(</joint>
 </robot>)";
 }
 
@@ -124,8 +128,8 @@ TEST_CASE("mimic: the coupled arm follows multiplier and offset under gravity", 
     const double target = k < 500 ? 0.0 : 0.8;  // a jump: both arms swing
     world.SetJointMotor(arm, target, 0.0, 200.0, 5.0, 10.0);
     world.Step();
-    worst = std::max(worst, std::abs(world.JointPosition(other) -
-                                     (-0.5 * world.JointPosition(arm) + 0.1)));
+    worst = std::max(
+        worst, std::abs(world.JointPosition(other) - (-0.5 * world.JointPosition(arm) + 0.1)));
   }
   CHECK(world.JointPosition(arm) == Approx(0.8).margin(0.02));
   CHECK(worst < 1e-5);

@@ -1,14 +1,14 @@
 // The composite-rigid-body mass matrix of src/sim/multibody_mass_matrix against Bullet's own
 // articulated-body response (btMultiBody::calcAccelerationDeltasMultiDof) on random trees.
-#include <catch2/catch.hpp>
+#include "../../src/sim/multibody_mass_matrix.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 #include <vector>
 
-#include "../../src/sim/multibody_mass_matrix.hpp"
 #include "test_support.hpp"
 
 namespace naowalk::sim {
@@ -127,8 +127,8 @@ TEST_CASE("Contact Jacobians agree with Bullet's", "[sim]") {
       body->fillContactJacobianMultiDof(link, p, d, expected.data(), r, v, m);
       mass.ContactJacobian(*body, link, p, d, ours.data());
       for (int i = 0; i < n; ++i) {
-        worst = std::max(worst, std::abs(expected[static_cast<size_t>(i)] -
-                                         ours[static_cast<size_t>(i)]));
+        worst = std::max(worst,
+                         std::abs(expected[static_cast<size_t>(i)] - ours[static_cast<size_t>(i)]));
       }
     }
   }

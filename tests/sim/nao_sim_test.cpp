@@ -123,7 +123,8 @@ TEST_CASE("placement: soles level on the ground, their midpoint above the origin
 TEST_CASE("a servo told to go far at fraction 0.5 moves at half its maximum speed", "[sim]") {
   for (const char* joint : {"HeadYaw", "LShoulderPitch"}) {
     NaoSim sim = StandingSim();
-    const model::UrdfJoint& j = sim.Model().joints[static_cast<size_t>(sim.Model().JointIndex(joint))];
+    const model::UrdfJoint& j =
+        sim.Model().joints[static_cast<size_t>(sim.Model().JointIndex(joint))];
     const double start = sim.JointAngle(joint);
     const double target = j.lower + 0.05;  // far away: more than 1 rad of travel
     sim.SetJointTarget(joint, target, 0.5);

@@ -1,7 +1,7 @@
 // naowalk's RobotConstraintSolver against Bullet's own btMultiBodyConstraintSolver: on the NAO
 // (through NaoSim, the reference_solver option) and on a small multibody built here with Bullet
 // directly, including a contact the fast path does not handle (rolling friction).
-#include <catch2/catch.hpp>
+#include "../../src/sim/robot_constraint_solver.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -9,13 +9,13 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
 
-#include "../../src/sim/robot_constraint_solver.hpp"
 #include "naowalk/common/nao_layout.hpp"
-#include "naowalk/sim/nao_sim.hpp"
 #include "naowalk/model/standing_pose.hpp"
+#include "naowalk/sim/nao_sim.hpp"
 
 namespace naowalk::sim {
 namespace {
@@ -42,9 +42,10 @@ Difference RunSideBySide(const SimOptions& a_options, const SimOptions& b_option
     a.Advance(a.Options().dt);
     b.Advance(b.Options().dt);
     const std::vector<double> qa = a.JointAngles(), qb = b.JointAngles();
-    for (size_t j = 0; j < qa.size(); ++j) worst.angle = std::max(worst.angle, std::abs(qa[j] - qb[j]));
-    worst.force = std::max(worst.force, std::abs(a.Truth().total_normal_force -
-                                                 b.Truth().total_normal_force));
+    for (size_t j = 0; j < qa.size(); ++j)
+      worst.angle = std::max(worst.angle, std::abs(qa[j] - qb[j]));
+    worst.force = std::max(worst.force,
+                           std::abs(a.Truth().total_normal_force - b.Truth().total_normal_force));
   }
   REQUIRE_FALSE(a.HasFallen());
   return worst;

@@ -61,9 +61,9 @@ TEST_CASE("CoP without force is NaN with zero total", "[stability]") {
 TEST_CASE("CoP rejects negative or non-finite forces and mismatched sizes", "[stability]") {
   const std::vector<Vec3> p = {{0.07, 0.03, 0.0}, {-0.03, -0.02, 0.0}};
   CHECK_THROWS_AS(CenterOfPressure(p, std::vector<double>{1.0, -0.5}), naowalk::InputError);
-  CHECK_THROWS_AS(CenterOfPressure(p, std::vector<double>{1.0, std::nan("")}),
-                  naowalk::InputError);
+  CHECK_THROWS_AS(CenterOfPressure(p, std::vector<double>{1.0, std::nan("")}), naowalk::InputError);
   CHECK_THROWS_AS(CenterOfPressure(p, std::vector<double>{1.0}), naowalk::InputError);
-  const std::vector<Vec3> bad = {{0.07, 0.03, 0.0}, {std::numeric_limits<double>::infinity(), 0, 0}};
+  const std::vector<Vec3> bad = {{0.07, 0.03, 0.0},
+                                 {std::numeric_limits<double>::infinity(), 0, 0}};
   CHECK_THROWS_AS(CenterOfPressure(bad, std::vector<double>{1.0, 1.0}), naowalk::InputError);
 }

@@ -136,8 +136,9 @@ TEST_CASE("Graham scan finds the brute-force hull of 10000 hard point sets", "[s
   CHECK(sizes[3] > 1000);
 }
 
-TEST_CASE("Graham scan of a square with points on its edges keeps the four corners", "[stability]") {
-  std::vector<Vec2> points = {{1, 1},  {0, 0}, {0.5, 0}, {1, 0}, {0, 1},  {0.5, 1},
+TEST_CASE("Graham scan of a square with points on its edges keeps the four corners",
+          "[stability]") {
+  std::vector<Vec2> points = {{1, 1},   {0, 0},   {0.5, 0},   {1, 0}, {0, 1}, {0.5, 1},
                               {0, 0.5}, {1, 0.5}, {0.5, 0.5}, {1, 1}, {0, 0}};
   const int k = GrahamScanInPlace(points);
   REQUIRE(k == 4);

@@ -77,8 +77,10 @@ TEST_CASE("Signed distance agrees with the nearest edge segment on random hulls"
 TEST_CASE("Signed distance to a sole outline (the ground-truth use)", "[stability]") {
   const naowalk::SoleOutline sole;
   const naowalk::Foot foot = naowalk::Foot::kLeft;
-  const std::vector<Vec2> outline = {{-sole.back, sole.YMin(foot)}, {sole.front, sole.YMin(foot)},
-                                     {sole.front, sole.YMax(foot)}, {-sole.back, sole.YMax(foot)}};
+  const std::vector<Vec2> outline = {{-sole.back, sole.YMin(foot)},
+                                     {sole.front, sole.YMin(foot)},
+                                     {sole.front, sole.YMax(foot)},
+                                     {-sole.back, sole.YMax(foot)}};
   const double nearest_edge = std::min({sole.front, sole.back, sole.inner, sole.outer});
   CHECK(SignedDistanceToConvexPolygon(Vec2::Zero(), outline) == Approx(nearest_edge));
   CHECK(SignedDistanceToConvexPolygon(Vec2(sole.front + 0.01, 0.0), outline) == Approx(-0.01));

@@ -56,8 +56,9 @@ TEST_CASE("Swing sensors keep their in-sole distances under a random pose", "[st
     const int o = FsrOffset(naowalk::Other(support));
     for (int a = 0; a < kFsrPerFoot; ++a) {
       for (int b = a + 1; b < kFsrPerFoot; ++b) {
-        const double in_sole = std::hypot(kFsrPositionsInSole[o + a][0] - kFsrPositionsInSole[o + b][0],
-                                          kFsrPositionsInSole[o + a][1] - kFsrPositionsInSole[o + b][1]);
+        const double in_sole =
+            std::hypot(kFsrPositionsInSole[o + a][0] - kFsrPositionsInSole[o + b][0],
+                       kFsrPositionsInSole[o + a][1] - kFsrPositionsInSole[o + b][1]);
         REQUIRE((p[o + a] - p[o + b]).norm() == Approx(in_sole).epsilon(1e-12));
       }
     }

@@ -40,9 +40,11 @@ TEST_CASE("Two soles side by side: the hull spans the gap between them", "[stabi
   CHECK(SupportMargin(support, Vec2(0.033, 0.05 + 0.048 - 0.002)) == Approx(0.002));
 }
 
-TEST_CASE("Sole poses move and turn the outline; no contact gives an empty support", "[stability]") {
+TEST_CASE("Sole poses move and turn the outline; no contact gives an empty support",
+          "[stability]") {
   const SoleOutline outline;
-  const auto turned = SupportOfSoles({At(0.2, 0.0, std::numbers::pi / 2), At(0, 0)}, {true, false}, outline);
+  const auto turned =
+      SupportOfSoles({At(0.2, 0.0, std::numbers::pi / 2), At(0, 0)}, {true, false}, outline);
   REQUIRE(turned.size == 4);
   // Turned 90°: the toe now points to +y, so 10 cm to the left of the origin is inside the toe.
   CHECK(SupportMargin(turned, Vec2(0.2, 0.1)) == Approx(outline.front - 0.1));

@@ -1,7 +1,7 @@
-// The stability measurement checked in the simulator: the NAO standing in Bullet (pose B of the default walk), the
-// margin measured from the FSRs (paper §4.2-4.3) against the ground truth, the contact CoP's
-// distance to the outline of both soles. The sensors sit inside the sole, so the FSR margin is
-// expected to be smaller by the distance between the sensor hull and the sole outline.
+// The stability measurement checked in the simulator: the NAO standing in Bullet (pose B of the
+// default walk), the margin measured from the FSRs (paper §4.2-4.3) against the ground truth, the
+// contact CoP's distance to the outline of both soles. The sensors sit inside the sole, so the FSR
+// margin is expected to be smaller by the distance between the sensor hull and the sole outline.
 
 #include <algorithm>
 #include <array>
@@ -21,10 +21,10 @@
 namespace naowalk::stability {
 namespace {
 
-constexpr double kSettleS = 0.5;       // contacts settle after PlaceStanding
-constexpr double kStandS = 3.0;        // then this long is compared
-constexpr double kSampleS = 0.02;      // at the controller's 50 Hz
-constexpr double kContactForceN = 0.5; // a sole touches the ground above this (as `naowalk walk`)
+constexpr double kSettleS = 0.5;        // contacts settle after PlaceStanding
+constexpr double kStandS = 3.0;         // then this long is compared
+constexpr double kSampleS = 0.02;       // at the controller's 50 Hz
+constexpr double kContactForceN = 0.5;  // a sole touches the ground above this (as `naowalk walk`)
 
 // The edge of a counter-clockwise convex polygon nearest to the inside point p: its outward unit
 // normal.

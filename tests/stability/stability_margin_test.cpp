@@ -8,12 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/stability/center_of_pressure.hpp"
 #include "naowalk/stability/convex_hull.hpp"
 #include "naowalk/stability/polygon_distance.hpp"
 #include "naowalk/stability/sensor_positions.hpp"
-#include "allocation_counter.hpp"
 #include "test_support.hpp"
 
 using naowalk::Foot;
@@ -35,9 +35,13 @@ constexpr double kHalf = 0.05;  // half side of the test square, m
 // Left (support) sensors on a square of side 2 kHalf about the origin (FL, FR, RL, RR), right
 // (swing) sensors lifted 5 cm, 3 kHalf ahead.
 Positions SquareSupport() {
-  return {Vec3(kHalf, kHalf, 0), Vec3(kHalf, -kHalf, 0), Vec3(-kHalf, kHalf, 0),
-          Vec3(-kHalf, -kHalf, 0), Vec3(3 * kHalf, kHalf / 2, 0.05),
-          Vec3(3 * kHalf, -kHalf / 2, 0.05), Vec3(3 * kHalf, kHalf / 2, 0.05),
+  return {Vec3(kHalf, kHalf, 0),
+          Vec3(kHalf, -kHalf, 0),
+          Vec3(-kHalf, kHalf, 0),
+          Vec3(-kHalf, -kHalf, 0),
+          Vec3(3 * kHalf, kHalf / 2, 0.05),
+          Vec3(3 * kHalf, -kHalf / 2, 0.05),
+          Vec3(3 * kHalf, kHalf / 2, 0.05),
           Vec3(3 * kHalf, -kHalf / 2, 0.05)};
 }
 

@@ -35,9 +35,9 @@ namespace detail {
 }  // namespace naowalk
 
 // Aborts with file, line and message when an internal invariant is broken. Always on.
-#define NAOWALK_INVARIANT(condition, message)                                            \
-  do {                                                                                   \
-    if (!(condition)) {                                                                  \
-      ::naowalk::detail::InvariantFailed(#condition, (message), __FILE__, __LINE__);     \
-    }                                                                                    \
+#define NAOWALK_INVARIANT(condition, message)                                        \
+  do {                                                                               \
+    if (!(condition)) {                                                              \
+      ::naowalk::detail::InvariantFailed(#condition, (message), __FILE__, __LINE__); \
+    }                                                                                \
   } while (false)

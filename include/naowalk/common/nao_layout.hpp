@@ -49,9 +49,15 @@ inline constexpr std::array<std::string_view, kFsrCount> kFsrNames = {
 
 // Sensor positions (x, y) in the sole frame of their own foot (the sole frame is the ankle frame
 // moved FootHeight down; sensors lie in the sole plane, z = 0), m.
-inline constexpr std::array<std::array<double, 2>, kFsrCount> kFsrPositionsInSole = {{
-    {0.07025, 0.0299}, {0.07025, -0.0231}, {-0.03025, 0.0299}, {-0.02965, -0.0191},
-    {0.07025, 0.0231}, {0.07025, -0.0299}, {-0.03025, 0.0191}, {-0.02965, -0.0299}}};
+inline constexpr std::array<std::array<double, 2>, kFsrCount> kFsrPositionsInSole = {
+    {{0.07025, 0.0299},
+     {0.07025, -0.0231},
+     {-0.03025, 0.0299},
+     {-0.02965, -0.0191},
+     {0.07025, 0.0231},
+     {0.07025, -0.0299},
+     {-0.03025, 0.0191},
+     {-0.02965, -0.0299}}};
 
 // The sole as a box in the sole frame (B-Human's edge distances): 114 mm to the front,
 // 48 mm to the back, 38 mm to the inner edge, 48 mm to the outer edge. m.

@@ -1,5 +1,6 @@
 #pragma once
-// Eigen aliases used across modules. Units SI; frames x forward, y left, z up (README.md, Conventions).
+// Eigen aliases used across modules. Units SI; frames x forward, y left, z up (README.md,
+// Conventions).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -9,10 +9,10 @@ namespace naowalk::control {
 
 struct PlanCheck {
   bool reachable = false;
-  double first_unreachable_t = 0.0;  // s, valid when !reachable
+  double first_unreachable_t = 0.0;                // s, valid when !reachable
   ik::IkStatus status = ik::IkStatus::kConverged;  // the failing solve's status
-  double residual = 0.0;             // the failing solve's residual
-  PoseErrors errors;                 // the failing solve's pose errors
+  double residual = 0.0;                           // the failing solve's residual
+  PoseErrors errors;                               // the failing solve's pose errors
   LegAngles q_start = LegAngles::Zero();  // IK solution at t = 0: pose B, the standing pose
 };
 

@@ -11,9 +11,9 @@ namespace naowalk::control {
 
 // How far the achieved torso and swing-sole poses may be from p_d (eq. 81).
 struct PoseTolerance {
-  double position_m = 0.002;          // torso and swing sole, m
-  double torso_angle_rad = 0.035;     // about 2°: the torso stays upright (eq. 80)
-  double swing_angle_rad = 0.21;      // about 12°: the lifted foot may tilt (AnkleRoll limit)
+  double position_m = 0.002;       // torso and swing sole, m
+  double torso_angle_rad = 0.035;  // about 2°: the torso stays upright (eq. 80)
+  double swing_angle_rad = 0.21;   // about 12°: the lifted foot may tilt (AnkleRoll limit)
 };
 
 // Position and rotation-angle errors of achieved vs desired poses.

@@ -5,8 +5,8 @@
 
 #include <array>
 
-#include "naowalk/control/controller_options.hpp"
 #include "naowalk/common/robot.hpp"
+#include "naowalk/control/controller_options.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
 
@@ -22,21 +22,21 @@ struct CycleTiming {
 
 // Everything one cycle computed; the walk publishes it.
 struct CycleRecord {
-  lipm::WalkSample sample;                    // the trajectory at this cycle's time
-  kinematics::FootToFootPoses desired;        // p_d, eq. 81 (support-sole frame)
-  LegAngles q_warm = LegAngles::Zero();       // reference angles read first: the IK guess, rad
-  LegAngles q_command = LegAngles::Zero();    // targets sent (last good ones on IK failure), rad
-  LegAngles q_measured = LegAngles::Zero();   // encoder angles at the start of the cycle, rad
-  ik::IkResult ik{};                          // this cycle's solve
-  PoseErrors ik_errors;                       // FK of the solution vs p_d
-  bool ik_ok = false;                         // solution within ControllerOptions::accept: sent
-  kinematics::FootToFootPoses measured_fk;    // FK of q_measured: torso and swing as measured
-  FsrForces fsr = FsrForces::Zero();          // N
+  lipm::WalkSample sample;                   // the trajectory at this cycle's time
+  kinematics::FootToFootPoses desired;       // p_d, eq. 81 (support-sole frame)
+  LegAngles q_warm = LegAngles::Zero();      // reference angles read first: the IK guess, rad
+  LegAngles q_command = LegAngles::Zero();   // targets sent (last good ones on IK failure), rad
+  LegAngles q_measured = LegAngles::Zero();  // encoder angles at the start of the cycle, rad
+  ik::IkResult ik{};                         // this cycle's solve
+  PoseErrors ik_errors;                      // FK of the solution vs p_d
+  bool ik_ok = false;                        // solution within ControllerOptions::accept: sent
+  kinematics::FootToFootPoses measured_fk;   // FK of q_measured: torso and swing as measured
+  FsrForces fsr = FsrForces::Zero();         // N
   std::array<Vec3, kFsrCount> sensor_positions_S{};  // sensors placed by FK (Algorithm 4), m
   // CoP, AoS, margin (support-sole frame); status kNotMeasured when measuring is off.
   stability::StabilityResult stability{};
   CycleTiming timing;
-  int ik_failures = 0;                        // failed solves so far in this walk
+  int ik_failures = 0;  // failed solves so far in this walk
 };
 
 class WalkController {

@@ -14,22 +14,22 @@ namespace naowalk::control {
 
 struct WalkStatistics {
   int cycles = 0;
-  int measured_cycles = 0;          // cycles with a valid measured margin
-  int positive_margin_cycles = 0;   // of those, margin > 0
-  double margin_min_m = 0.0;        // measured (FSR) margin, m
+  int measured_cycles = 0;         // cycles with a valid measured margin
+  int positive_margin_cycles = 0;  // of those, margin > 0
+  double margin_min_m = 0.0;       // measured (FSR) margin, m
   double margin_sum_m = 0.0;
-  int truth_cycles = 0;             // cycles with a valid ground-truth margin
-  double margin_gt_min_m = 0.0;     // ground truth: contact CoP to the soles' outline, m
+  int truth_cycles = 0;          // cycles with a valid ground-truth margin
+  double margin_gt_min_m = 0.0;  // ground truth: contact CoP to the soles' outline, m
   double margin_gt_sum_m = 0.0;
   int ik_failures = 0;
   long ik_iterations_sum = 0;
-  std::vector<double> cycle_us;     // one entry per cycle (reserved up front)
+  std::vector<double> cycle_us;                   // one entry per cycle (reserved up front)
   LegAngles tracking_sq_sum = LegAngles::Zero();  // sum of (reference - measured)^2, rad^2
-  double torso_tracking_sq_sum = 0.0;  // sum of |planned - true torso position|^2, m^2
-  double swing_tracking_sq_sum = 0.0;  // the same for the moving sole, m^2
+  double torso_tracking_sq_sum = 0.0;             // sum of |planned - true torso position|^2, m^2
+  double swing_tracking_sq_sum = 0.0;             // the same for the moving sole, m^2
   double swing_tracking_max_m = 0.0;
-  int cop_error_cycles = 0;         // cycles with both a measured margin and a true CoP
-  double cop_error_sum_m = 0.0;     // sum of |FSR CoP - contact CoP|, m
+  int cop_error_cycles = 0;                 // cycles with both a measured margin and a true CoP
+  double cop_error_sum_m = 0.0;             // sum of |FSR CoP - contact CoP|, m
   int cop_error_double_support_cycles = 0;  // of those, cycles outside single support
   double cop_error_double_support_sum_m = 0.0;
 
@@ -42,7 +42,7 @@ struct WalkStatistics {
   // against the true torso and moving sole.
   void Add(const CycleRecord& record, const CycleTruth& truth);
 
-  double MarginMean() const;           // m; 0 without measured cycles
+  double MarginMean() const;  // m; 0 without measured cycles
   double MarginGroundTruthMean() const;
   double PositiveMarginFraction() const;  // of measured cycles
   double CopErrorMean() const;            // m; 0 without such cycles

@@ -57,8 +57,8 @@ class ChainIkProblem {
       const auto kk = static_cast<std::size_t>(k);
       const Iso3 X = kinematics::EndEffectorPose(*chain_, data_, k);
       const Vec4 r_target = target_[kk].template tail<4>();
-      r_[kk] = kinematics::AlignedQuaternion(kinematics::QuaternionFromRotation(X.linear()),
-                                             r_target);
+      r_[kk] =
+          kinematics::AlignedQuaternion(kinematics::QuaternionFromRotation(X.linear()), r_target);
       e.template segment<3>(7 * k) = X.translation() - target_[kk].template head<3>();
       e.template segment<4>(7 * k + 3) = r_[kk] - r_target;
     }

@@ -8,8 +8,8 @@ namespace naowalk::ik {
 
 // Algorithm 1.
 struct NewtonRaphsonOptions {
-  double tolerance = 1e-10;    // epsilon: converged when |p(q) - p_d| < tolerance
-  int max_iterations = 100;    // n_max
+  double tolerance = 1e-10;  // epsilon: converged when |p(q) - p_d| < tolerance
+  int max_iterations = 100;  // n_max
   // Terminate with kSingular when the Jacobian's numerical rank is below the variable count:
   // a pivot of its rank-revealing QR below singular_tolerance times the largest (the smallest
   // singular value is then about that small, and J^+ huge).
@@ -19,8 +19,8 @@ struct NewtonRaphsonOptions {
 // Algorithm 2 with the adaptive damping mu (divided by theta after an accepted step, multiplied
 // by theta after a rejected one).
 struct LevenbergMarquardtOptions {
-  double tolerance = 1e-10;   // epsilon
-  int max_iterations = 200;   // n_max (accepted and rejected steps both count)
+  double tolerance = 1e-10;  // epsilon
+  int max_iterations = 200;  // n_max (accepted and rejected steps both count)
   // epsilon_g: local minimum when |g| < gradient_tolerance * |p(q) - p_d|, g = 2 J^T (p - p_d)
   // (projected onto the free joints with limits on). Relative to the residual so that a nearly
   // solved problem, whose gradient is small too, is not mistaken for a local minimum.
@@ -28,9 +28,9 @@ struct LevenbergMarquardtOptions {
   // mu at the start of every solve = mu_scale * E(q_0), E = |p(q_0) - p_d|^2 (clamped to
   // [mu_min, mu_max]): about 1e-5 for a 50 Hz warm start, about 1e-2 for a guess 0.1 rad off.
   double mu_scale = 1.0;
-  double theta = 10.0;        // theta > 1
-  double mu_min = 1e-12;      // mu is kept in [mu_min, mu_max] so it neither underflows
-  double mu_max = 1e12;       // nor overflows over long runs of accepted or rejected steps
+  double theta = 10.0;    // theta > 1
+  double mu_min = 1e-12;  // mu is kept in [mu_min, mu_max] so it neither underflows
+  double mu_max = 1e12;   // nor overflows over long runs of accepted or rejected steps
 };
 
 // Algorithm 3: dq_k = -2 alpha (1 - gamma) J^T (p - p_d) + gamma dq_(k-1), dq_0 without the

@@ -1,9 +1,8 @@
 #pragma once
 // What the iterative solvers need from a problem p(q) = p_d, and what they report.
 
-#include <concepts>
-
 #include <Eigen/Core>
+#include <concepts>
 
 #include "naowalk/ik/ik_method.hpp"
 

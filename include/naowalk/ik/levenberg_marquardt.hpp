@@ -61,8 +61,8 @@ SolverOutcome SolveLevenbergMarquardt(P& problem, typename P::Vars& x,
     Vars b = Jte;  // g = 2 b
     if (bounds != nullptr) {
       for (int i = 0; i < P::kVars; ++i) {
-        const bool pinned = (x(i) <= bounds->lower(i) && b(i) > 0.0) ||
-                            (x(i) >= bounds->upper(i) && b(i) < 0.0);
+        const bool pinned =
+            (x(i) <= bounds->lower(i) && b(i) > 0.0) || (x(i) >= bounds->upper(i) && b(i) < 0.0);
         if (pinned) {  // decouple joint i: its step is 0
           A.row(i).setZero();
           A.col(i).setZero();

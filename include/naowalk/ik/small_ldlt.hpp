@@ -3,9 +3,8 @@
 // 11 x 11 a fully unrolled in-place factorisation (no square roots) is about twice as fast as
 // Eigen's LLT, whose triangular solves go through its generic kernels; it never allocates.
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 namespace naowalk::ik::detail {
 

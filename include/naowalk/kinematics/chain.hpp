@@ -27,11 +27,11 @@ enum class JointType { kRevolute, kStatic, kAlias };
 // One joint of a chain. Which fields are used depends on type.
 struct ChainJoint {
   JointType type = JointType::kStatic;
-  DhParameters dh;                        // revolute, alias
-  double cos_alpha = 1.0;                 // cos(dh.alpha), revolute and alias
-  double sin_alpha = 0.0;                 // sin(dh.alpha), revolute and alias
-  Iso3 transform = Iso3::Identity();      // static: pose of this joint's frame in the previous one
-  int variable = -1;                      // revolute, alias: index into the variable vector q
+  DhParameters dh;                    // revolute, alias
+  double cos_alpha = 1.0;             // cos(dh.alpha), revolute and alias
+  double sin_alpha = 0.0;             // sin(dh.alpha), revolute and alias
+  Iso3 transform = Iso3::Identity();  // static: pose of this joint's frame in the previous one
+  int variable = -1;                  // revolute, alias: index into the variable vector q
 };
 
 // The chain model: joints in order from the base, its variable count and end effectors.

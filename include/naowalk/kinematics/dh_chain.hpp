@@ -15,9 +15,9 @@ namespace naowalk::kinematics {
 
 // Base transform, DH joints, end transform (eq. 64).
 struct DhChain {
-  Iso3 base = Iso3::Identity();     // T^b_0: pose of DH frame 0 in the chain's base frame b
+  Iso3 base = Iso3::Identity();      // T^b_0: pose of DH frame 0 in the chain's base frame b
   std::vector<DhParameters> joints;  // joint i: T^{i-1}_i(q_i), eq. 52
-  Iso3 end = Iso3::Identity();      // T^n_e: pose of the end-effector frame e in DH frame n
+  Iso3 end = Iso3::Identity();       // T^n_e: pose of the end-effector frame e in DH frame n
 };
 
 // Appends source to chain as static(base), the DH joints, static(end). alias_of is empty (every

@@ -8,8 +8,8 @@
 namespace naowalk::lcm_io {
 
 struct Event {
-  std::string channel;        // LCM channel name, e.g. "NAOWALK_STATE"
-  std::int64_t utime = 0;     // us of simulated time (the log event's timestamp)
+  std::string channel;             // LCM channel name, e.g. "NAOWALK_STATE"
+  std::int64_t utime = 0;          // us of simulated time (the log event's timestamp)
   std::vector<std::uint8_t> data;  // the LCM-encoded message (fingerprint first)
 };
 

@@ -28,8 +28,8 @@ enum class TruncatedTail {
 // All events of a log, in file order.
 struct LogContents {
   std::string path;
-  std::vector<Event> events;          // utime = the event's timestamp
-  std::int64_t truncated_bytes = 0;   // bytes after the last complete event (kIgnore only)
+  std::vector<Event> events;         // utime = the event's timestamp
+  std::int64_t truncated_bytes = 0;  // bytes after the last complete event (kIgnore only)
 
   // The events of one channel, in file order (empty when the channel is absent).
   std::vector<const Event*> OnChannel(std::string_view channel) const;

@@ -44,10 +44,10 @@ class WalkFrameBuilder {
   const model::UrdfModel& model_;
   const lipm::WalkPlan& plan_;
   int torso_;
-  std::array<int, 2> soles_;               // by Foot
-  std::vector<double> q_;                  // rad, one per model joint
-  std::vector<std::string> joint_names_;   // the names of the last state message
-  std::vector<int> joint_index_;           // model joint of each of them
+  std::array<int, 2> soles_;              // by Foot
+  std::vector<double> q_;                 // rad, one per model joint
+  std::vector<std::string> joint_names_;  // the names of the last state message
+  std::vector<int> joint_index_;          // model joint of each of them
   std::vector<Iso3> X_W_links_;
   std::vector<render::PlannedFootprint> footprints_;  // empty until the first Build
   render::WalkFrame frame_;

@@ -41,10 +41,10 @@ class TorsoForward {
 
  private:
   double omega_, ts_, td_, s_;
-  double h_;       // omega ts / 2
-  double m_2h_;    // e^{-2h} - 1
-  double alpha_;   // eq. 24
-  double beta_;    // eq. 23
+  double h_;          // omega ts / 2
+  double m_2h_;       // e^{-2h} - 1
+  double alpha_;      // eq. 24
+  double beta_;       // eq. 23
   double amplitude_;  // s - beta_x >= 0, the single-support amplitude
 };
 
@@ -67,10 +67,10 @@ class TorsoSideways {
 
  private:
   double omega_, ts_, td_, s_;
-  double h_;       // omega ts / 2
-  double e_2h_;    // e^{-2h}
-  double alpha_;   // eq. 25
-  double beta_;    // eq. 26
+  double h_;          // omega ts / 2
+  double e_2h_;       // e^{-2h}
+  double alpha_;      // eq. 25
+  double beta_;       // eq. 26
   double amplitude_;  // s - beta_y > 0, the single-support amplitude
 };
 

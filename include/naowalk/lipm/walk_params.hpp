@@ -26,15 +26,15 @@ namespace naowalk::lipm {
 //  g     [0.1, 100] m/s^2 gravity in the LIPM (eqs. 14-15)
 //  steps [2, 1000]       number of steps, including the special first and last steps of §2.4
 struct WalkParams {
-  double sx = 0.035;    // m, s_x
-  double sy = 0.05;     // m, s_y
-  double ts = 1.5;      // s, single-support time t_s
-  double td = 0.75;     // s, double-support time t_d of a normal step
-  double zc = 0.30;     // m, torso height z_c
-  double zm = 0.05;     // m, swing-foot peak height z_m
-  double y_off = 0.016; // m, y_off of §2.4
-  double g = 9.81;      // m/s^2
-  int steps = 8;        // steps in the walk (>= 2: the first and the last step)
+  double sx = 0.035;     // m, s_x
+  double sy = 0.05;      // m, s_y
+  double ts = 1.5;       // s, single-support time t_s
+  double td = 0.75;      // s, double-support time t_d of a normal step
+  double zc = 0.30;      // m, torso height z_c
+  double zm = 0.05;      // m, swing-foot peak height z_m
+  double y_off = 0.016;  // m, y_off of §2.4
+  double g = 9.81;       // m/s^2
+  int steps = 8;         // steps in the walk (>= 2: the first and the last step)
 };
 
 // Throws naowalk::InputError naming the first bad parameter, its value and the allowed range,

@@ -49,17 +49,17 @@ namespace naowalk::lipm {
 // 76-79). The support sole does not move during a step, so velocities are the same in W and S.
 // Feet are sole positions (z = 0 when on the ground); the torso is at height zc.
 struct WalkSample {
-  double t = 0.0;                      // s, walk time
-  int step = 0;                        // 0-based step index
+  double t = 0.0;                       // s, walk time
+  int step = 0;                         // 0-based step index
   Phase phase = Phase::kSingleSupport;  // phase within the step
-  Foot support = Foot::kLeft;          // the foot on the ground for the whole step
-  Vec3 p_W_torso = Vec3::Zero();       // m
-  Vec3 v_W_torso = Vec3::Zero();       // m/s
-  Vec3 p_W_swing = Vec3::Zero();       // m, the other foot (resting in double support)
-  Vec3 v_W_swing = Vec3::Zero();       // m/s
-  Vec3 p_W_support = Vec3::Zero();     // m, the support sole
-  Vec3 p_S_torso = Vec3::Zero();       // m, eq. 81's torso position
-  Vec3 p_S_swing = Vec3::Zero();       // m, eq. 81's foot position
+  Foot support = Foot::kLeft;           // the foot on the ground for the whole step
+  Vec3 p_W_torso = Vec3::Zero();        // m
+  Vec3 v_W_torso = Vec3::Zero();        // m/s
+  Vec3 p_W_swing = Vec3::Zero();        // m, the other foot (resting in double support)
+  Vec3 v_W_swing = Vec3::Zero();        // m/s
+  Vec3 p_W_support = Vec3::Zero();      // m, the support sole
+  Vec3 p_S_torso = Vec3::Zero();        // m, eq. 81's torso position
+  Vec3 p_S_swing = Vec3::Zero();        // m, eq. 81's foot position
 };
 
 // A time interval [begin, end] [s].
@@ -112,10 +112,10 @@ class WalkPlan {
   void RequireStep(int step) const;
 
   WalkParams params_;
-  TorsoForward forward_;         // normal steps
-  TorsoSideways sideways_;       // normal steps
-  TorsoForward forward_td0_;     // x_t with td = 0, time-scaled for the first and last steps
-  TorsoSideways sideways_td0_;   // y_t with td = 0 for the first and last steps
+  TorsoForward forward_;        // normal steps
+  TorsoSideways sideways_;      // normal steps
+  TorsoForward forward_td0_;    // x_t with td = 0, time-scaled for the first and last steps
+  TorsoSideways sideways_td0_;  // y_t with td = 0 for the first and last steps
 };
 
 }  // namespace naowalk::lipm

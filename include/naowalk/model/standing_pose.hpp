@@ -15,10 +15,10 @@ namespace naowalk::model {
 // renderer redraws logged walks with): head straight, arms hanging at the sides with slightly
 // bent elbows, hands closed. rad; joints missing from a model are skipped by both.
 inline constexpr std::pair<std::string_view, double> kNeutralUpperBody[] = {
-    {"HeadYaw", 0.0},         {"HeadPitch", 0.0},      {"LShoulderPitch", 1.4},
-    {"LShoulderRoll", 0.15},  {"LElbowYaw", -1.2},     {"LElbowRoll", -0.5},
-    {"LWristYaw", 0.0},       {"LHand", 0.0},          {"RShoulderPitch", 1.4},
-    {"RShoulderRoll", -0.15}, {"RElbowYaw", 1.2},      {"RElbowRoll", 0.5},
+    {"HeadYaw", 0.0},         {"HeadPitch", 0.0},  {"LShoulderPitch", 1.4},
+    {"LShoulderRoll", 0.15},  {"LElbowYaw", -1.2}, {"LElbowRoll", -0.5},
+    {"LWristYaw", 0.0},       {"LHand", 0.0},      {"RShoulderPitch", 1.4},
+    {"RShoulderRoll", -0.15}, {"RElbowYaw", 1.2},  {"RElbowRoll", 0.5},
     {"RWristYaw", 0.0},       {"RHand", 0.0}};
 
 // Leg angles (LegAngles order) putting the torso origin torso_height (m) above both soles.

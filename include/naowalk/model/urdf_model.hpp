@@ -1,7 +1,7 @@
 #pragma once
 // A URDF robot description read through urdfdom and checked, as plain data (the "model" of the
-// model/data split of README.md, Conventions). Every other part of the simulator and the renderer read this,
-// never urdfdom itself.
+// model/data split of README.md, Conventions). Every other part of the simulator and the renderer
+// read this, never urdfdom itself.
 
 #include <string>
 #include <string_view>
@@ -16,11 +16,11 @@ namespace naowalk::model {
 struct UrdfGeometry {
   enum class Type { kBox, kCylinder, kSphere, kMesh };
   Type type = Type::kBox;
-  Vec3 box_size = Vec3::Zero();     // full edge lengths (x, y, z), m (kBox)
-  double radius = 0.0;              // m (kCylinder, kSphere)
-  double length = 0.0;              // m, along z (kCylinder)
-  std::string mesh_path;            // file path, resolved against the URDF's folder (kMesh)
-  Vec3 mesh_scale = Vec3::Ones();   // per-axis scale of the mesh vertices (kMesh)
+  Vec3 box_size = Vec3::Zero();    // full edge lengths (x, y, z), m (kBox)
+  double radius = 0.0;             // m (kCylinder, kSphere)
+  double length = 0.0;             // m, along z (kCylinder)
+  std::string mesh_path;           // file path, resolved against the URDF's folder (kMesh)
+  Vec3 mesh_scale = Vec3::Ones();  // per-axis scale of the mesh vertices (kMesh)
 };
 
 // A coloured visual shape of a link.
@@ -38,9 +38,9 @@ struct UrdfCollision {
 
 // Mass properties of a link.
 struct UrdfInertial {
-  double mass = 0.0;                   // kg, > 0
-  Vec3 p_link_com = Vec3::Zero();      // centre of mass in the link frame, m
-  Mat3 I_com = Mat3::Identity();       // inertia about the CoM, axes of the link frame, kg m^2
+  double mass = 0.0;               // kg, > 0
+  Vec3 p_link_com = Vec3::Zero();  // centre of mass in the link frame, m
+  Mat3 I_com = Mat3::Identity();   // inertia about the CoM, axes of the link frame, kg m^2
 };
 
 // A rigid body of the tree. Its frame is the frame of the joint that moves it.
@@ -59,17 +59,17 @@ enum class UrdfJointType { kFixed, kRevolute, kContinuous };
 struct UrdfJoint {
   std::string name;
   UrdfJointType type = UrdfJointType::kFixed;
-  int parent_link = -1;                       // index into UrdfModel::links
-  int child_link = -1;                        // index into UrdfModel::links
-  Iso3 X_parent_joint = Iso3::Identity();     // joint (= child link) frame at q = 0 in the parent
-  Vec3 axis = Vec3::UnitX();                  // unit rotation axis in the joint frame
-  double lower = 0.0;                         // rad (kRevolute)
-  double upper = 0.0;                         // rad (kRevolute)
-  double max_velocity = 0.0;                  // rad/s, 0 when the URDF gives none
-  double max_effort = 0.0;                    // N m, 0 when the URDF gives none
-  int mimic_of = -1;                          // index of the joint this one copies, or -1
-  double mimic_multiplier = 1.0;              // q = multiplier * q_master + offset
-  double mimic_offset = 0.0;                  // rad
+  int parent_link = -1;                    // index into UrdfModel::links
+  int child_link = -1;                     // index into UrdfModel::links
+  Iso3 X_parent_joint = Iso3::Identity();  // joint (= child link) frame at q = 0 in the parent
+  Vec3 axis = Vec3::UnitX();               // unit rotation axis in the joint frame
+  double lower = 0.0;                      // rad (kRevolute)
+  double upper = 0.0;                      // rad (kRevolute)
+  double max_velocity = 0.0;               // rad/s, 0 when the URDF gives none
+  double max_effort = 0.0;                 // N m, 0 when the URDF gives none
+  int mimic_of = -1;                       // index of the joint this one copies, or -1
+  double mimic_multiplier = 1.0;           // q = multiplier * q_master + offset
+  double mimic_offset = 0.0;               // rad
 
   // True for revolute and continuous joints.
   bool IsMovable() const { return type != UrdfJointType::kFixed; }
@@ -80,8 +80,8 @@ struct UrdfJoint {
 // A checked robot tree. links[0] is the root; every link comes after its parent, and
 // joints[i] is the parent joint of links[i + 1].
 struct UrdfModel {
-  std::string name;          // the <robot> name
-  std::string source;        // where it was read from (file path or caller's label)
+  std::string name;    // the <robot> name
+  std::string source;  // where it was read from (file path or caller's label)
   std::vector<UrdfLink> links;
   std::vector<UrdfJoint> joints;
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "naowalk/common/types.hpp"
-#include "naowalk/render/scene.hpp"
 #include "naowalk/model/urdf_model.hpp"
+#include "naowalk/render/scene.hpp"
 
 namespace naowalk::render {
 

@@ -34,21 +34,21 @@ struct FrameStability {
 
 // The inputs of one walk frame besides the robot.
 struct WalkFrame {
-  double t = 0.0;                                 // s, simulated time
-  int step = -1;                                  // 0-based step; -1 before the first
-  int step_count = 0;                             // steps of the walk; 0 when unknown
-  Foot support = Foot::kLeft;                     // the current support foot
-  Vec3 p_W_torso{0.0, 0.0, 0.33};                 // m, torso origin: camera target, floor centre
-  std::span<const PlannedFootprint> footprints;   // a view: the caller keeps them alive
-  std::optional<FrameStability> stability;        // none when stability is not measured
+  double t = 0.0;                                // s, simulated time
+  int step = -1;                                 // 0-based step; -1 before the first
+  int step_count = 0;                            // steps of the walk; 0 when unknown
+  Foot support = Foot::kLeft;                    // the current support foot
+  Vec3 p_W_torso{0.0, 0.0, 0.33};                // m, torso origin: camera target, floor centre
+  std::span<const PlannedFootprint> footprints;  // a view: the caller keeps them alive
+  std::optional<FrameStability> stability;       // none when stability is not measured
 };
 
 // How a walk frame is drawn.
 struct WalkFrameStyle {
-  SoleOutline sole;             // the footprint rectangle around each planned sole frame
-  double cop_radius = 0.012;    // m, disc of the measured CoP
-  double cop_gt_radius = 0.020; // m, ring of the ground-truth CoP: its inner edge (0.7 radius)
-                                // lies outside the disc, so both show when the CoPs coincide
+  SoleOutline sole;              // the footprint rectangle around each planned sole frame
+  double cop_radius = 0.012;     // m, disc of the measured CoP
+  double cop_gt_radius = 0.020;  // m, ring of the ground-truth CoP: its inner edge (0.7 radius)
+                                 // lies outside the disc, so both show when the CoPs coincide
 };
 
 // Where a following camera sits relative to the torso.

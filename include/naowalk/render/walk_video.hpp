@@ -9,26 +9,26 @@
 #include <string>
 
 #include "naowalk/common/types.hpp"
+#include "naowalk/model/urdf_model.hpp"
 #include "naowalk/render/frame_dir_writer.hpp"
 #include "naowalk/render/offscreen_renderer.hpp"
 #include "naowalk/render/video_writer.hpp"
 #include "naowalk/render/walk_frame.hpp"
-#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::render {
 
 // What a WalkVideo writes and how it looks.
 struct WalkVideoOptions {
-  std::string video_path;        // MP4 file to write; empty for none
-  std::string frames_dir;        // directory of frame_NNNNNN.png files; empty for none
-  CameraRig camera;              // camera mode, distance and elevation, following the torso
-  int width = 640;               // pixels (even for a video)
-  int height = 480;              // pixels (even for a video)
-  double fps = 25.0;             // output frames per second of simulated time, in (0, 1000]
-  double fov_deg = 45.0;         // vertical field of view, degrees
-  double stream_period = 0.02;   // s between two offered frames (the 50 Hz control cycle), > 0
-  std::string ffmpeg = "ffmpeg"; // the ffmpeg executable (see VideoOptions)
-  WalkFrameStyle style;          // footprints and CoP markers
+  std::string video_path;         // MP4 file to write; empty for none
+  std::string frames_dir;         // directory of frame_NNNNNN.png files; empty for none
+  CameraRig camera;               // camera mode, distance and elevation, following the torso
+  int width = 640;                // pixels (even for a video)
+  int height = 480;               // pixels (even for a video)
+  double fps = 25.0;              // output frames per second of simulated time, in (0, 1000]
+  double fov_deg = 45.0;          // vertical field of view, degrees
+  double stream_period = 0.02;    // s between two offered frames (the 50 Hz control cycle), > 0
+  std::string ffmpeg = "ffmpeg";  // the ffmpeg executable (see VideoOptions)
+  WalkFrameStyle style;           // footprints and CoP markers
 };
 
 // Output frame k shows simulated time t0 + k / fps, t0 the time of the first offered frame; it is
@@ -73,9 +73,9 @@ class WalkVideo {
   OffscreenRenderer renderer_;
   std::optional<FrameDirWriter> frames_;
   std::unique_ptr<VideoWriter> video_;
-  Scene scene_;                         // reused from frame to frame
-  std::optional<double> t_first_;       // s, time of the first offered frame
-  double t_last_ = 0.0;                 // s, time of the latest offered frame
+  Scene scene_;                    // reused from frame to frame
+  std::optional<double> t_first_;  // s, time of the first offered frame
+  double t_last_ = 0.0;            // s, time of the latest offered frame
   int frames_written_ = 0;
   int frames_rendered_ = 0;
   bool closed_ = false;

@@ -1,6 +1,6 @@
 #pragma once
-// A model::UrdfModel as a Bullet btMultiBody (double precision) with a floating base, standing on flat
-// ground. Bullet stays behind this interface: no Bullet header is included here.
+// A model::UrdfModel as a Bullet btMultiBody (double precision) with a floating base, standing on
+// flat ground. Bullet stays behind this interface: no Bullet header is included here.
 //
 // Construction: links joined by fixed joints become one rigid body (masses and inertias lumped);
 // each body's frame is its CoM with principal axes (Bullet takes a diagonal inertia). Collision
@@ -20,24 +20,24 @@ namespace naowalk::sim {
 
 // The physical world around the robot.
 struct WorldOptions {
-  double dt = 1e-3;                   // physics step, s
-  int solver_iterations = 20;         // constraint solver iterations per step
-  int joint_row_passes = 1;           // passes over the joint rows (servos, limits, mimic
-                                      // couplings) in each iteration, before the contacts
+  double dt = 1e-3;            // physics step, s
+  int solver_iterations = 20;  // constraint solver iterations per step
+  int joint_row_passes = 1;    // passes over the joint rows (servos, limits, mimic
+                               // couplings) in each iteration, before the contacts
   // The hard joint rows (mimic couplings, active limits) once more at the end of every
   // iteration, after the contacts that disturb them (naowalk's solver only; Bullet's own solves
   // them only before the contacts). Holds the HipYawPitch pair to 1e-14 rad under load with one
   // joint-row pass; Bullet's order leaves 1.5e-4 rad with one pass and 5.5e-5 rad with two.
   bool hard_joint_rows_last = true;
-  double solver_residual = 1e-7;      // the solver stops early below this squared residual
+  double solver_residual = 1e-7;  // the solver stops early below this squared residual
   // false: the robot's rows are built and solved by naowalk's RobotConstraintSolver (Bullet's
   // equations, responses from one mass-matrix inversion per step); true: by Bullet's own
   // btMultiBodyConstraintSolver alone (slower; the reference: with hard_joint_rows_last off the
   // two agree to rounding). Models with a branch of more than 12 joints off the root always get
   // Bullet's (and no hard-rows pass).
   bool reference_solver = false;
-  double friction = 0.9;              // Coulomb friction between robot and ground
-  double gravity = 9.81;              // m/s^2, along -z
+  double friction = 0.9;  // Coulomb friction between robot and ground
+  double gravity = 9.81;  // m/s^2, along -z
   // Limbs that collide with each other, each named by its first link: the links from there down
   // the tree collide with the links of the other limbs named here, never with their own limb or
   // the rest of the robot. Empty: no self-collision. A step with such a contact is solved by
@@ -47,20 +47,20 @@ struct WorldOptions {
 
 // One contact point between a robot link and the ground after a step.
 struct ContactPoint {
-  int link = -1;                  // URDF link index (the first link of the rigid body touching)
-  Vec3 p_W = Vec3::Zero();        // point on the ground surface, m
-  Vec3 n_W = Vec3::UnitZ();       // contact normal, from the ground into the robot
-  double normal_force = 0.0;      // N, >= 0
-  Vec3 f_W = Vec3::Zero();        // total force of the ground on the robot (normal + friction), N
+  int link = -1;              // URDF link index (the first link of the rigid body touching)
+  Vec3 p_W = Vec3::Zero();    // point on the ground surface, m
+  Vec3 n_W = Vec3::UnitZ();   // contact normal, from the ground into the robot
+  double normal_force = 0.0;  // N, >= 0
+  Vec3 f_W = Vec3::Zero();    // total force of the ground on the robot (normal + friction), N
 };
 
 // Mass, centre of mass and momenta of the whole robot.
 struct MomentumState {
-  double mass = 0.0;                 // kg
-  Vec3 p_W_com = Vec3::Zero();       // m
-  Vec3 v_W_com = Vec3::Zero();       // m/s
-  Vec3 P_W = Vec3::Zero();           // linear momentum, kg m/s
-  Vec3 L_W = Vec3::Zero();           // angular momentum about the world origin, kg m^2/s
+  double mass = 0.0;            // kg
+  Vec3 p_W_com = Vec3::Zero();  // m
+  Vec3 v_W_com = Vec3::Zero();  // m/s
+  Vec3 P_W = Vec3::Zero();      // linear momentum, kg m/s
+  Vec3 L_W = Vec3::Zero();      // angular momentum about the world origin, kg m^2/s
 };
 
 // The Bullet simulation of one robot on flat ground (z = 0 is the ground surface).

@@ -39,8 +39,7 @@ class FsrModel {
   FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed);
 
   // Readings for this physics step (advances the noise generator when noise is on).
-  FsrForces Read(const std::array<double, 2>& normal_force,
-                 const std::array<Vec2, 2>& p_S_cop);
+  FsrForces Read(const std::array<double, 2>& normal_force, const std::array<Vec2, 2>& p_S_cop);
 
   // The constant per-sensor biases, N.
   const FsrForces& Bias() const { return bias_; }

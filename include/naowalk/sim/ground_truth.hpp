@@ -13,34 +13,34 @@ namespace naowalk::sim {
 
 // The ground's normal push on one foot.
 struct FootContact {
-  double normal_force = 0.0;        // N, sum over the foot's contact points
-  int points = 0;                   // contact points carrying force
-  Vec3 p_W_cop = Vec3::Zero();      // centre of pressure, W, m (paper eq. 82 over the contact
-                                    // points); meaningful when normal_force > 0
-  Vec2 p_S_cop = Vec2::Zero();      // the same point in the foot's sole frame (x, y), m
+  double normal_force = 0.0;    // N, sum over the foot's contact points
+  int points = 0;               // contact points carrying force
+  Vec3 p_W_cop = Vec3::Zero();  // centre of pressure, W, m (paper eq. 82 over the contact
+                                // points); meaningful when normal_force > 0
+  Vec2 p_S_cop = Vec2::Zero();  // the same point in the foot's sole frame (x, y), m
 };
 
 // An ideal IMU fixed to the torso (its frame is the URDF "imu" link).
 struct ImuState {
-  Quat q_W_imu = Quat::Identity();       // orientation
-  Vec3 omega_imu = Vec3::Zero();         // angular velocity in the IMU frame, rad/s
+  Quat q_W_imu = Quat::Identity();         // orientation
+  Vec3 omega_imu = Vec3::Zero();           // angular velocity in the IMU frame, rad/s
   Vec3 specific_force_imu = Vec3::Zero();  // accelerometer reading a - g in the IMU frame, m/s^2
 };
 
 // The simulation's exact state after a physics step.
 struct GroundTruth {
-  double time_s = 0.0;                                  // s
+  double time_s = 0.0;  // s
   Iso3 X_W_torso = Iso3::Identity();
   std::array<Iso3, 2> X_W_sole{Iso3::Identity(), Iso3::Identity()};  // by Foot
-  std::array<FootContact, 2> feet{};                    // by Foot
-  double total_normal_force = 0.0;                      // N, both feet
-  Vec3 p_W_cop = Vec3::Zero();                          // CoP of both feet together, m
-  double other_contact_force = 0.0;                     // N, normal force on the other links
-  double self_contact_force = 0.0;                      // N, between the robot's own links
-  bool zmp_valid = false;                               // false while the ground carries no weight
-  Vec3 p_W_zmp = Vec3::Zero();                          // ZMP from the momentum rate, on z = 0, m
-  Vec3 p_W_com = Vec3::Zero();                          // whole-body CoM, m
-  Vec3 v_W_com = Vec3::Zero();                          // m/s
+  std::array<FootContact, 2> feet{};                                 // by Foot
+  double total_normal_force = 0.0;                                   // N, both feet
+  Vec3 p_W_cop = Vec3::Zero();                                       // CoP of both feet together, m
+  double other_contact_force = 0.0;  // N, normal force on the other links
+  double self_contact_force = 0.0;   // N, between the robot's own links
+  bool zmp_valid = false;            // false while the ground carries no weight
+  Vec3 p_W_zmp = Vec3::Zero();       // ZMP from the momentum rate, on z = 0, m
+  Vec3 p_W_com = Vec3::Zero();       // whole-body CoM, m
+  Vec3 v_W_com = Vec3::Zero();       // m/s
   ImuState imu;
 };
 

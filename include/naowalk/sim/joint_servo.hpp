@@ -10,10 +10,10 @@ namespace naowalk::sim {
 
 // The figures of one joint that the servo needs.
 struct ServoLimits {
-  double lower = 0.0;          // rad
-  double upper = 0.0;          // rad
-  double max_velocity = 0.0;   // rad/s, > 0
-  double max_effort = 0.0;     // N m, >= 0 (torque limit at stiffness 1)
+  double lower = 0.0;         // rad
+  double upper = 0.0;         // rad
+  double max_velocity = 0.0;  // rad/s, > 0
+  double max_effort = 0.0;    // N m, >= 0 (torque limit at stiffness 1)
 };
 
 // One joint's setpoint generator.
@@ -34,9 +34,9 @@ class JointServo {
   // Moves the setpoint toward the target by at most speed_fraction x max_velocity x dt (s > 0).
   void Advance(double dt);
 
-  double Setpoint() const { return setpoint_; }            // rad, ALMotion's "command" angle
-  double SetpointVelocity() const { return velocity_; }    // rad/s over the last Advance
-  double Target() const { return target_; }                // rad
+  double Setpoint() const { return setpoint_; }          // rad, ALMotion's "command" angle
+  double SetpointVelocity() const { return velocity_; }  // rad/s over the last Advance
+  double Target() const { return target_; }              // rad
   double Stiffness() const { return stiffness_; }
   double MaxTorque() const { return stiffness_ * limits_.max_effort; }  // N m
   const ServoLimits& Limits() const { return limits_; }

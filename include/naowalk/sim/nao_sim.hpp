@@ -10,33 +10,33 @@
 #include <vector>
 
 #include "naowalk/common/robot.hpp"
+#include "naowalk/model/urdf_model.hpp"
 #include "naowalk/sim/bullet_world.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 #include "naowalk/sim/joint_servo.hpp"
-#include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::sim {
 
 // Everything about a simulation run that is not the robot's commands.
 struct SimOptions {
   std::string urdf_path = "urdf/nao.urdf";  // the model (relative to the working directory)
-  double dt = 1e-3;                   // physics step, s
-  int solver_iterations = 20;         // constraint solver iterations per step
-  int joint_row_passes = 1;           // joint-row passes per iteration (see WorldOptions)
-  bool hard_joint_rows_last = true;   // mimic and limit rows again after the contacts (see
-                                      // WorldOptions)
-  double solver_residual = 1e-7;      // the solver stops early below this squared residual
-  bool reference_solver = false;      // Bullet's own solver instead of the fast one (WorldOptions)
-  double friction = 0.9;              // robot-ground Coulomb friction
-  bool self_collision = true;         // one leg collides with the other
-  double gravity = 9.81;              // m/s^2
-  std::uint64_t seed = 0;             // seeds the FSR noise model
-  FsrNoise fsr_noise{};               // off by default
+  double dt = 1e-3;                         // physics step, s
+  int solver_iterations = 20;               // constraint solver iterations per step
+  int joint_row_passes = 1;                 // joint-row passes per iteration (see WorldOptions)
+  bool hard_joint_rows_last = true;         // mimic and limit rows again after the contacts (see
+                                            // WorldOptions)
+  double solver_residual = 1e-7;            // the solver stops early below this squared residual
+  bool reference_solver = false;  // Bullet's own solver instead of the fast one (WorldOptions)
+  double friction = 0.9;          // robot-ground Coulomb friction
+  bool self_collision = true;     // one leg collides with the other
+  double gravity = 9.81;          // m/s^2
+  std::uint64_t seed = 0;         // seeds the FSR noise model
+  FsrNoise fsr_noise{};           // off by default
   // Each FSR reads at most this force, N; 0 (the default): no saturation, each foot's readings
   // sum to its normal force. The NAO's sensors work over 0-25 N (urdf/README.md).
   double fsr_range_max = 0.0;
-  bool quantise_encoders = false;     // measured angles on the encoders' 0.1 degree grid
+  bool quantise_encoders = false;  // measured angles on the encoders' 0.1 degree grid
   // Servo PD gains per joint: stiffness K = effort / servo_full_torque_error, so the PD asks for
   // the full effort at that tracking error; damping D = K x servo_damping_time.
   double servo_full_torque_error = 0.005;  // rad

@@ -18,8 +18,8 @@ struct SoleSupport {
 
 // Hull of the outline corners of every foot with in_contact[foot], given the sole poses X_S_sole
 // (indexed by Foot) in a common frame S. No heap allocation.
-SoleSupport SupportOfSoles(const std::array<Iso3, 2>& X_S_sole, const std::array<bool, 2>& in_contact,
-                           const SoleOutline& outline = {});
+SoleSupport SupportOfSoles(const std::array<Iso3, 2>& X_S_sole,
+                           const std::array<bool, 2>& in_contact, const SoleOutline& outline = {});
 
 // Signed distance from p_S to the support's edge (> 0 inside); requires support.size >= 3.
 double SupportMargin(const SoleSupport& support, const Vec2& p_S);
