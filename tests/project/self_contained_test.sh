@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$1"
 # Built from pieces so that this file does not match itself.
 design='DESIGN''(\.md)?( ?§|\b)'
-notes='(REFERENCE|ACTUATORS)''(\.md| ?§)'
+notes='(REFER''ENCE|ACTU''ATORS)(\.md| ?§)'
 folder='\.\./''shared|shared/(nao|paper|hooks)'
 issue='\b[Ii]ssues? #?''[0-9]+'
 pattern="$design|$notes|$folder|$issue"
