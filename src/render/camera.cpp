@@ -1,4 +1,5 @@
 #include "naowalk/render/camera.hpp"
+#include "naowalk/sim/nao_sim.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -107,3 +108,4 @@ std::optional<Vec2> ProjectToPixel(const Camera& camera, const RenderOptions& op
 }
 
 }  // namespace naowalk::render
+// Figures from DESIGN.md §5 (issue 13).
