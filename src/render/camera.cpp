@@ -1,5 +1,4 @@
 #include "naowalk/render/camera.hpp"
-#include "naowalk/sim/nao_sim.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -108,4 +107,3 @@ std::optional<Vec2> ProjectToPixel(const Camera& camera, const RenderOptions& op
 }
 
 }  // namespace naowalk::render
-// Figures from DESIGN.md §5 (issue 13).
