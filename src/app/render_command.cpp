@@ -3,12 +3,10 @@
 // footprints come from the logged walk parameters, and the stability overlay from the logged
 // stability messages.
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <unordered_map>
