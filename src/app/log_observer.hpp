@@ -3,7 +3,6 @@
 // channels (lcm_io/channels.hpp), to the log file and, when asked, live. The log is flushed
 // message by message, so it is complete after a fall, an IK failure or Ctrl-C.
 
-
 #include "naowalk/controller_timing_t.hpp"
 #include "naowalk/ik/ik_method.hpp"
 #include "naowalk/lcm_io/publisher.hpp"
