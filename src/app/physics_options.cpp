@@ -1,10 +1,18 @@
 #include "physics_options.hpp"
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/sim/robot_profile.hpp"
 
 namespace naowalk::app {
 
 void AddPhysicsOptions(CLI::App& cmd, sim::SimOptions& options, PhysicsFlags& flags) {
+  cmd.add_option("--robot", flags.robot,
+                 "Robot profile: nao (the NAO's sensor figures from --robot-file) or ideal (every "
+                 "sensor exact and current)")
+      ->capture_default_str();
+  cmd.add_option("--robot-file", flags.robot_file,
+                 std::string("The nao profile's TOML file (default ") + sim::kNaoRobotFile + ")")
+      ->type_name("FILE.toml");
   cmd.add_option("--dt", options.dt, "Physics time step [s]")->capture_default_str();
   cmd.add_option("--solver", flags.solver,
                  "Contact solver: naowalk (fast, mimic and limit rows after the contacts) or "
@@ -21,6 +29,7 @@ void AddPhysicsOptions(CLI::App& cmd, sim::SimOptions& options, PhysicsFlags& fl
 }
 
 void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) {
+  sim::ApplyRobotProfile(flags.robot, flags.robot_file, options);
   RequireFinite("--dt", options.dt);
   RequireInput(options.dt >= 1e-4 && options.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s",
                options.dt);

@@ -13,13 +13,16 @@ namespace naowalk::app {
 struct PhysicsFlags {
   std::string solver = "naowalk";
   std::string self_collision = "on";
+  std::string robot = "nao";  // robot profile (sim/robot_profile.hpp)
+  std::string robot_file;     // the profile's file; empty: the profile's own
 };
 
-// Adds --dt --solver --solver-iterations --friction --self-collision, bound to options and flags
-// (defaults shown).
+// Adds --robot --robot-file --dt --solver --solver-iterations --friction --self-collision, bound to
+// options and flags (defaults shown).
 void AddPhysicsOptions(CLI::App& command, sim::SimOptions& options, PhysicsFlags& flags);
 
-// Checks the values (InputError naming the flag and its range) and applies the solver choice:
+// Checks the values (InputError naming the flag and its range), applies the robot profile
+// (reading its file) and the solver choice:
 // naowalk: naowalk's solver (sim/robot_constraint_solver), the hard joint rows solved again after
 //   the contacts, one joint-row pass per iteration (the defaults);
 // bullet: Bullet's btMultiBodyConstraintSolver in its own row order with two joint-row passes,

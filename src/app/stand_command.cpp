@@ -84,6 +84,7 @@ void WriteJson(const std::string& path, const StandSummary& s, const sim::SimOpt
   out.precision(9);
   out << "{\n"
       << "  \"duration_s\": " << s.duration_s << ",\n"
+      << "  \"robot\": \"" << o.robot << "\",\n"
       << "  \"dt_s\": " << o.dt << ",\n"
       << "  \"solver\": \"" << sim::SolverName(o) << "\",\n"
       << "  \"solver_iterations\": " << o.solver_iterations << ",\n"

@@ -46,6 +46,7 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
   // §3.1: the current reference angles are the initial guess.
   r.q_warm = robot.ReferenceLegAngles();
   r.q_measured = robot.MeasuredLegAngles();
+  r.imu = robot.ReadImu();
 
   r.sample = plan_.Sample(t);
   r.desired = DesiredPoses(r.sample);

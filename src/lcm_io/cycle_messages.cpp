@@ -83,6 +83,9 @@ void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
   CopyPose(record.desired.X_S_swing, msg.p_S_swing_ref, msg.q_S_swing_ref);
   CopyPose(record.measured_fk.X_S_swing, msg.p_S_swing, msg.q_S_swing);
   CopyPose(truth.X_W_torso, msg.p_W_torso, msg.q_W_torso);
+  msg.imu_utime = ToUtime(record.imu.t_s);
+  Copy(record.imu.gyro, msg.gyro);
+  Copy(record.imu.accel, msg.accel);
   msg.ik_failures = record.ik_failures;
 }
 

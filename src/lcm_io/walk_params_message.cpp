@@ -35,6 +35,8 @@ void FillParams(const lipm::WalkParams& walk, const control::ControllerOptions& 
   msg.friction = sim.friction;
   msg.self_collision = sim.self_collision;
   msg.urdf = sim.urdf_path;
+  msg.robot = sim.robot;
+  msg.robot_file = sim.robot_file;
   msg.version = NAOWALK_VERSION;
 }
 

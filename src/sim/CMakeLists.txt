@@ -14,11 +14,15 @@ if(NOT BULLET_VERSION_STRING VERSION_EQUAL NAOWALK_BULLET_VERIFIED)
     "(src/sim/CMakeLists.txt)")
 endif()
 
+# Robot profiles (urdf/nao-robot.toml) through toml++.
+find_package(tomlplusplus REQUIRED)
+
 naowalk_module(sim
   SOURCES bullet_world.cpp multibody_constraints.cpp multibody_mass_matrix.cpp
-          robot_constraint_solver.cpp joint_servo.cpp fsr_model.cpp ground_truth.cpp nao_sim.cpp
+          robot_constraint_solver.cpp joint_servo.cpp fsr_model.cpp ground_truth.cpp imu_model.cpp
+          nao_sim.cpp robot_profile.cpp
   PUBLIC naowalk_common naowalk_model
-  PRIVATE ${BULLET_LIBRARIES})
+  PRIVATE ${BULLET_LIBRARIES} tomlplusplus::tomlplusplus)
 target_include_directories(naowalk_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
 target_compile_definitions(naowalk_sim PRIVATE BT_USE_DOUBLE_PRECISION)
 target_link_directories(naowalk_sim PUBLIC ${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS})

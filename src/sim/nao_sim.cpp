@@ -12,6 +12,9 @@ namespace naowalk::sim {
 
 namespace {
 
+// The IMU's noise draws from its own stream, so switching it on leaves the FSR noise as it was.
+constexpr std::uint64_t kImuSeedOffset = 0x1d4a7c3b5e9f2601ULL;
+
 // Fallen: torso lower than this (m) or tilted more than this (rad).
 constexpr double kFallenHeight = 0.2;
 constexpr double kFallenTilt = std::numbers::pi / 4.0;
@@ -52,6 +55,7 @@ struct NaoSim::Impl {
   BulletWorld world;
   const model::UrdfModel& model;
   FsrModel fsr;
+  ImuModel imu;
   std::vector<int> servo_of_joint;  // model joint -> index into servos (master's for a mimic)
   std::vector<int> servo_joint;     // servo -> model joint
   std::vector<JointServo> servos;
@@ -69,7 +73,8 @@ struct NaoSim::Impl {
   Impl(const model::UrdfModel& loaded, const SimOptions& options)
       : world(loaded, ToWorldOptions(options, loaded)),
         model(world.Model()),
-        fsr(options.fsr_noise, options.fsr_range_max, options.seed) {}
+        fsr(options.fsr_noise, options.fsr_range_max, options.seed),
+        imu(options.imu, options.dt, options.seed + kImuSeedOffset) {}
 
   void ResetHistory();
   void UpdateTruth();
@@ -77,6 +82,7 @@ struct NaoSim::Impl {
 
 void NaoSim::Impl::ResetHistory() {
   previous_momentum = world.Momentum();
+  imu.Reset();
   Vec3 omega;
   world.LinkVelocity(imu_link, omega, previous_v_W_imu);
   UpdateTruth();
@@ -129,6 +135,7 @@ void NaoSim::Impl::UpdateTruth() {
   t.imu.omega_imu = R_imu_W * omega_W;
   const Vec3 a_W = (v_W_imu - previous_v_W_imu) / dt;
   t.imu.specific_force_imu = R_imu_W * (a_W - Vec3(0.0, 0.0, -g));
+  imu.Update(t.time_s, t.imu.omega_imu, t.imu.specific_force_imu);
   previous_v_W_imu = v_W_imu;
 }
 
@@ -267,6 +274,8 @@ LegAngles NaoSim::MeasuredLegAngles() const {
 }
 
 FsrForces NaoSim::ReadFsrs() const { return impl_->fsr_readings; }
+
+ImuReading NaoSim::ReadImu() const { return impl_->imu.Reading(); }
 
 void NaoSim::SetLegTargets(const LegAngles& targets, double speed_fraction) {
   Impl& s = *impl_;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -232,6 +233,55 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(run.out.empty());
 }
 
+TEST_CASE("--robot: the IMU on the state channel against the truth, exact or as the NAO's",
+          "[walk]") {
+  TempDir dir("walk-robot");
+  // The ideal robot: every cycle's IMU reading is the truth of that cycle.
+  const Run ideal = Naowalk(dir, WalkArgs(dir, "--steps 2 --timing off --robot ideal"));
+  INFO(ideal.err);
+  REQUIRE(ideal.exit_code == 0);
+  const DecodedWalk exact = DecodeWalk(dir);
+  REQUIRE(exact.params.front().robot == "ideal");
+  CHECK(exact.params.front().robot_file.empty());
+  REQUIRE(exact.states.size() == exact.truth.size());
+  for (std::size_t i = 0; i < exact.states.size(); ++i) {
+    const naowalk::walk_state_t& s = exact.states[i];
+    REQUIRE(s.imu_utime == s.utime);
+    REQUIRE(ToVec3(s.gyro) == ToVec3(exact.truth[i].omega_imu));
+    REQUIRE(ToVec3(s.accel) == ToVec3(exact.truth[i].specific_force_imu));
+  }
+  // summary.json without its one wall-clock figure.
+  const auto simulated = [&dir] {
+    return std::regex_replace(ReadText(dir.File("summary.json")),
+                              std::regex("\"real_time_factor\": [^,]*,"), "");
+  };
+  const std::string ideal_summary = simulated();
+
+  // The NAO (the default): 10 ms samples 20 ms old, off the truth by its errors only.
+  const Run nao = Naowalk(dir, WalkArgs(dir, "--steps 2 --timing off"));
+  INFO(nao.err);
+  REQUIRE(nao.exit_code == 0);
+  const DecodedWalk walk = DecodeWalk(dir);
+  REQUIRE(walk.params.front().robot == "nao");
+  CHECK(walk.params.front().robot_file == "urdf/nao-robot.toml");
+  std::map<std::int64_t, const naowalk::sim_truth_t*> truth_at;
+  for (const naowalk::sim_truth_t& t : walk.truth) truth_at[t.utime] = &t;
+  double largest_gyro_error = 0.0;
+  for (const naowalk::walk_state_t& s : walk.states) {
+    REQUIRE(s.utime - s.imu_utime == 20000);  // every cycle falls on the 10 ms sample grid
+    const auto then = truth_at.find(s.imu_utime);
+    if (then == truth_at.end()) continue;  // sampled between two logged cycles
+    const naowalk::Vec3 error = ToVec3(s.gyro) - ToVec3(then->second->omega_imu);
+    largest_gyro_error = std::max(largest_gyro_error, error.norm());
+  }
+  // Gain error 5 %, bias 0.0087 rad/s per axis and noise of a few mrad/s: a walk turns the torso
+  // at well under 1 rad/s, so the error stays below 0.08 rad/s, yet it is not zero.
+  CHECK(largest_gyro_error > 1e-4);
+  CHECK(largest_gyro_error < 0.08);
+  // The IMU does not feed back into the open-loop walk: the same walk, to the digit.
+  CHECK(simulated() == ideal_summary);
+}
+
 TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[walk]") {
   TempDir dir("walk-fsr-range");
   const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --fsr-range 25"));
@@ -410,6 +460,9 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--seed -1", "--seed must be >= 0"},
       {"--encoders coarse", "--encoders must be exact or quantised, got 'coarse'"},
       {"--self-collision yes", "--self-collision must be on or off, got 'yes'"},
+      {"--robot real", "--robot must be nao or ideal, got 'real'"},
+      {"--robot-file /nonexistent/nao.toml", "/nonexistent/nao.toml: cannot be read"},
+      {"--robot ideal --robot-file urdf/nao-robot.toml", "goes with --robot nao"},
   };
   for (const Case& c : cases) {
     const Run run = Naowalk(dir, WalkArgs(dir, c.args));

@@ -40,6 +40,10 @@ class IdealRobot : public naowalk::Robot {
   LegAngles ReferenceLegAngles() const override { return q_; }
   LegAngles MeasuredLegAngles() const override { return q_; }
   FsrForces ReadFsrs() const override { return FsrForces::Constant(kStandingSensorForceN); }
+  // Standing still and upright: no rotation, the specific force straight up.
+  naowalk::ImuReading ReadImu() const override {
+    return {t_, naowalk::Vec3::Zero(), naowalk::Vec3(0.0, 0.0, 9.81)};
+  }
   void SetLegTargets(const LegAngles& targets, double) override { q_ = targets; }
   void Advance(double seconds) { t_ += seconds; }
 

@@ -60,6 +60,8 @@ inline walk_params_t SampleParams(std::mt19937_64& rng, std::int64_t utime) {
   msg.friction = Uniform(rng, 0.0, 2.0);
   msg.self_collision = rng() % 2;
   msg.urdf = "urdf/nao.urdf";
+  msg.robot = "nao";
+  msg.robot_file = "urdf/nao-robot.toml";
   msg.version = "0.1.0";
   return msg;
 }
@@ -89,6 +91,9 @@ inline walk_state_t SampleState(std::mt19937_64& rng, std::int64_t utime) {
   FillUniform(rng, msg.q_S_swing, -1.0, 1.0);
   FillUniform(rng, msg.p_W_torso, -0.1, 0.5);
   FillUniform(rng, msg.q_W_torso, -1.0, 1.0);
+  msg.imu_utime = msg.utime - 20000;
+  FillUniform(rng, msg.gyro, -2.0, 2.0);
+  FillUniform(rng, msg.accel, -20.0, 20.0);
   msg.ik_failures = static_cast<std::int32_t>(rng() % 3);
   return msg;
 }

@@ -7,6 +7,7 @@
 
 #include "naowalk/common/error.hpp"
 #include "naowalk/model/standing_pose.hpp"
+#include "naowalk/sim/robot_profile.hpp"
 #include "test_support.hpp"
 
 namespace naowalk::sim {
@@ -311,6 +312,36 @@ TEST_CASE("the solver's name is the one --solver takes", "[sim]") {
   CHECK(SolverName(options) == "naowalk");
   options.reference_solver = true;
   CHECK(SolverName(options) == "bullet");
+}
+
+}  // namespace
+}  // namespace naowalk::sim
+
+namespace naowalk::sim {
+namespace {
+
+TEST_CASE("the IMU reads the torso's truth: exact on the ideal robot, late and noisy on the NAO",
+          "[sim]") {
+  SimOptions ideal_options;
+  NaoSim ideal(ideal_options);
+  ideal.PlaceStanding(model::StandingLegAngles(ideal.Model(), kStandingHeight));
+  ideal.Advance(0.2);
+  CHECK(ideal.ReadImu().t_s == ideal.TimeS());
+  CHECK(ideal.ReadImu().gyro == ideal.Truth().imu.omega_imu);
+  CHECK(ideal.ReadImu().accel == ideal.Truth().imu.specific_force_imu);
+  // Standing still: the specific force is g along the torso's up axis.
+  CHECK(ideal.ReadImu().accel.norm() == Approx(9.81).epsilon(0.01));
+
+  SimOptions nao_options;
+  ApplyRobotProfile("nao", "", nao_options);
+  NaoSim nao(nao_options);
+  nao.PlaceStanding(model::StandingLegAngles(nao.Model(), kStandingHeight));
+  nao.Advance(0.205);
+  const ImuReading reading = nao.ReadImu();
+  CHECK(reading.t_s == Approx(0.18));  // the 10 ms sample that is 20 ms old
+  CHECK(reading.accel != nao.Truth().imu.specific_force_imu);
+  // Off the truth by no more than gain error, bias and a few noise sigmas.
+  CHECK((reading.accel - nao.Truth().imu.specific_force_imu).norm() < 0.01 * 9.81 + 0.17 + 0.15);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // implementation (naowalk::sim::NaoSim); a real NAO backend could be another. It lives in common
 // so that both the controller and its implementations see it.
 
+#include "naowalk/common/imu_reading.hpp"
 #include "naowalk/common/nao_layout.hpp"
 
 namespace naowalk {
@@ -23,6 +24,9 @@ class Robot {
 
   // The 8 FSR readings, N (order of kFsrNames).
   virtual FsrForces ReadFsrs() const = 0;
+
+  // The torso IMU's latest reading that has reached the controller.
+  virtual ImuReading ReadImu() const = 0;
 
   // Like ALMotion setAngles(names, angles, fractionMaxSpeed): every leg joint moves toward its
   // target at no more than speed_fraction x its maximum velocity. speed_fraction in (0, 1].

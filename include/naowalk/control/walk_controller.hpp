@@ -5,6 +5,7 @@
 
 #include <array>
 
+#include "naowalk/common/imu_reading.hpp"
 #include "naowalk/common/robot.hpp"
 #include "naowalk/control/controller_options.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
@@ -27,6 +28,7 @@ struct CycleRecord {
   LegAngles q_warm = LegAngles::Zero();      // reference angles read first: the IK guess, rad
   LegAngles q_command = LegAngles::Zero();   // targets sent (last good ones on IK failure), rad
   LegAngles q_measured = LegAngles::Zero();  // encoder angles at the start of the cycle, rad
+  ImuReading imu;                            // the torso IMU, read with the encoders
   ik::IkResult ik{};                         // this cycle's solve
   PoseErrors ik_errors;                      // FK of the solution vs p_d
   bool ik_ok = false;                        // solution within ControllerOptions::accept: sent

@@ -14,6 +14,7 @@
 #include "naowalk/sim/bullet_world.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/ground_truth.hpp"
+#include "naowalk/sim/imu_model.hpp"
 #include "naowalk/sim/joint_servo.hpp"
 
 namespace naowalk::sim {
@@ -21,6 +22,8 @@ namespace naowalk::sim {
 // Everything about a simulation run that is not the robot's commands.
 struct SimOptions {
   std::string urdf_path = "urdf/nao.urdf";  // the model (relative to the working directory)
+  std::string robot = "ideal";              // the robot profile's name (ApplyRobotProfile sets it)
+  std::string robot_file;                   // the profile's file; empty for the ideal robot
   double dt = 1e-3;                         // physics step, s
   int solver_iterations = 20;               // constraint solver iterations per step
   int joint_row_passes = 1;                 // joint-row passes per iteration (see WorldOptions)
@@ -37,6 +40,7 @@ struct SimOptions {
   // sum to its normal force. The NAO's sensors work over 0-25 N (urdf/README.md).
   double fsr_range_max = 0.0;
   bool quantise_encoders = false;  // measured angles on the encoders' 0.1 degree grid
+  ImuOptions imu{};                // the torso IMU's rate, errors and delay (ideal by default)
   // Servo PD gains per joint: stiffness K = effort / servo_full_torque_error, so the PD asks for
   // the full effort at that tracking error; damping D = K x servo_damping_time.
   double servo_full_torque_error = 0.005;  // rad
@@ -84,6 +88,7 @@ class NaoSim : public Robot {
   LegAngles ReferenceLegAngles() const override;
   LegAngles MeasuredLegAngles() const override;
   FsrForces ReadFsrs() const override;
+  ImuReading ReadImu() const override;
   void SetLegTargets(const LegAngles& targets, double speed_fraction) override;
 
   // Target (rad) and speed fraction (0, 1] for any independent joint, by URDF name.
