@@ -54,7 +54,7 @@ WorldOptions ToWorldOptions(const SimOptions& o, const model::UrdfModel& model) 
 struct NaoSim::Impl {
   BulletWorld world;
   const model::UrdfModel& model;
-  FsrModel fsr;
+  mutable FsrModel fsr;
   ImuModel imu;
   std::vector<int> servo_of_joint;  // model joint -> index into servos (master's for a mimic)
   std::vector<int> servo_joint;     // servo -> model joint
@@ -66,14 +66,17 @@ struct NaoSim::Impl {
   std::array<int, 2> foot_body_link{};
   std::int64_t steps = 0;
   GroundTruth truth;
-  FsrForces fsr_readings = FsrForces::Zero();
+  // Read lazily (a compliant sole's solve is too dear for every physics step): the readings of
+  // step fsr_step.
+  mutable FsrForces fsr_readings = FsrForces::Zero();
+  mutable std::int64_t fsr_step = -1;
   MomentumState previous_momentum;
   Vec3 previous_v_W_imu = Vec3::Zero();
 
   Impl(const model::UrdfModel& loaded, const SimOptions& options)
       : world(loaded, ToWorldOptions(options, loaded)),
         model(world.Model()),
-        fsr(options.fsr_noise, options.fsr_range_max, options.seed),
+        fsr(options.fsr_noise, options.fsr_range_max, options.seed, options.sole),
         imu(options.imu, options.dt, options.seed + kImuSeedOffset) {}
 
   void ResetHistory();
@@ -83,6 +86,7 @@ struct NaoSim::Impl {
 void NaoSim::Impl::ResetHistory() {
   previous_momentum = world.Momentum();
   imu.Reset();
+  fsr_step = -1;
   Vec3 omega;
   world.LinkVelocity(imu_link, omega, previous_v_W_imu);
   UpdateTruth();
@@ -97,16 +101,12 @@ void NaoSim::Impl::UpdateTruth() {
   const auto& contacts = world.Contacts();
   t.total_normal_force = 0.0;
   Vec3 weighted = Vec3::Zero();
-  std::array<double, 2> normal_force{};
-  std::array<Vec2, 2> p_S_cop{Vec2::Zero(), Vec2::Zero()};
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
     const size_t f = static_cast<size_t>(foot);
     t.X_W_sole[f] = world.LinkPose(sole_link[f]);
     t.feet[f] = SummariseFootContact(contacts, foot_body_link[f], t.X_W_sole[f]);
     t.total_normal_force += t.feet[f].normal_force;
     weighted += t.feet[f].normal_force * t.feet[f].p_W_cop;
-    normal_force[f] = t.feet[f].normal_force;
-    p_S_cop[f] = t.feet[f].p_S_cop;
   }
   if (t.total_normal_force > 0.0) t.p_W_cop = weighted / t.total_normal_force;  // eq. 82
   t.other_contact_force = 0.0;
@@ -116,7 +116,6 @@ void NaoSim::Impl::UpdateTruth() {
     }
   }
   t.self_contact_force = world.SelfContactForce();
-  fsr_readings = fsr.Read(normal_force, p_S_cop);
 
   const MomentumState momentum = world.Momentum();
   t.p_W_com = momentum.p_W_com;
@@ -273,7 +272,16 @@ LegAngles NaoSim::MeasuredLegAngles() const {
   return q;
 }
 
-FsrForces NaoSim::ReadFsrs() const { return impl_->fsr_readings; }
+FsrForces NaoSim::ReadFsrs() const {
+  const Impl& s = *impl_;
+  if (s.fsr_step != s.steps) {
+    const GroundTruth& t = s.truth;
+    s.fsr_readings = s.fsr.Read({t.feet[0].normal_force, t.feet[1].normal_force},
+                                {t.feet[0].p_S_cop, t.feet[1].p_S_cop});
+    s.fsr_step = s.steps;
+  }
+  return s.fsr_readings;
+}
 
 ImuReading NaoSim::ReadImu() const { return impl_->imu.Reading(); }
 

@@ -124,8 +124,12 @@ RobotProfile LoadRobotProfile(const std::string& path) {
   o.gyro_range = imu.Number("gyro_range", 0.0, 1000.0);
   o.accel_range = imu.Number("accel_range", 0.0, 1000.0);
   imu.Finish();
+  TableReader sole(path, Table(path, root, "sole"), "sole");
+  profile.sole.pad_size = sole.Number("pad_size", 0.001, 0.03);
+  profile.sole.pad_share = sole.Number("pad_share", 0.01, 0.99);
+  sole.Finish();
   for (const auto& [key, node] : root) {
-    if (key.str() != "imu") {
+    if (key.str() != "imu" && key.str() != "sole") {
       throw InputError(Where(path, node.source()) + ": unknown table or key " +
                        std::string(key.str()));
     }
@@ -142,6 +146,7 @@ void ApplyRobotProfile(const std::string& name, const std::string& file, SimOpti
     options.robot = name;
     options.robot_file.clear();
     options.imu = ImuOptions{};
+    options.sole.reset();
     return;
   }
   if (name != "nao") {
@@ -152,6 +157,7 @@ void ApplyRobotProfile(const std::string& name, const std::string& file, SimOpti
   options.robot = name;
   options.robot_file = path;
   options.imu = profile.imu;
+  options.sole = profile.sole;
 }
 
 }  // namespace naowalk::sim

@@ -233,8 +233,7 @@ TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50
   CHECK(run.out.empty());
 }
 
-TEST_CASE("--robot: the IMU on the state channel against the truth, exact or as the NAO's",
-          "[walk]") {
+TEST_CASE("--robot: IMU and FSRs against the truth, exact or as the NAO's", "[walk]") {
   TempDir dir("walk-robot");
   // The ideal robot: every cycle's IMU reading is the truth of that cycle.
   const Run ideal = Naowalk(dir, WalkArgs(dir, "--steps 2 --timing off --robot ideal"));
@@ -250,12 +249,29 @@ TEST_CASE("--robot: the IMU on the state channel against the truth, exact or as 
     REQUIRE(ToVec3(s.gyro) == ToVec3(exact.truth[i].omega_imu));
     REQUIRE(ToVec3(s.accel) == ToVec3(exact.truth[i].specific_force_imu));
   }
-  // summary.json without its one wall-clock figure.
-  const auto simulated = [&dir] {
-    return std::regex_replace(ReadText(dir.File("summary.json")),
-                              std::regex("\"real_time_factor\": [^,]*,"), "");
+  // The summary's figures of the motion itself (no sensor in them).
+  const auto motion = [&dir] {
+    const std::string json = ReadText(dir.File("summary.json"));
+    return std::vector<double>{JsonNumber(json, "distance_m"), JsonNumber(json, "margin_gt_mean_m"),
+                               JsonNumber(json, "torso_tracking_rms_m"),
+                               JsonNumber(json, "swing_tracking_max_m")};
   };
-  const std::string ideal_summary = simulated();
+  const std::vector<double> ideal_motion = motion();
+  const double ideal_cop_error = JsonNumber(ReadText(dir.File("summary.json")), "cop_error_mean_m");
+  // Each foot's 4 readings and its normal force, per cycle: {readings' sum, force}.
+  const auto foot_loads = [](const DecodedWalk& w) {
+    std::vector<std::pair<double, double>> loads;
+    for (std::size_t i = 0; i < w.stability.size(); ++i) {
+      for (int foot = 0; foot < 2; ++foot) {
+        double sum = 0.0;
+        for (int k = 0; k < 4; ++k) sum += w.stability[i].fsr[4 * foot + k];
+        loads.emplace_back(sum, w.truth[i].foot_force[foot]);
+      }
+    }
+    return loads;
+  };
+  // The ideal FSRs share each foot's force exactly.
+  for (const auto& [sum, force] : foot_loads(exact)) REQUIRE(sum == Approx(force).margin(1e-9));
 
   // The NAO (the default): 10 ms samples 20 ms old, off the truth by its errors only.
   const Run nao = Naowalk(dir, WalkArgs(dir, "--steps 2 --timing off"));
@@ -278,8 +294,22 @@ TEST_CASE("--robot: the IMU on the state channel against the truth, exact or as 
   // at well under 1 rad/s, so the error stays below 0.08 rad/s, yet it is not zero.
   CHECK(largest_gyro_error > 1e-4);
   CHECK(largest_gyro_error < 0.08);
-  // The IMU does not feed back into the open-loop walk: the same walk, to the digit.
-  CHECK(simulated() == ideal_summary);
+  // Under the compliant sole the pads never read more than the foot carries, mostly nearly all of
+  // it, sometimes much less (load on the rim); the FSR CoP is further from the contact CoP.
+  int loaded = 0, most = 0, little = 0;
+  for (const auto& [sum, force] : foot_loads(walk)) {
+    REQUIRE(sum <= force + 1e-9);
+    if (force < 5.0) continue;
+    ++loaded;
+    most += sum > 0.85 * force ? 1 : 0;
+    little += sum < 0.6 * force ? 1 : 0;
+  }
+  CHECK(most > loaded / 2);
+  CHECK(little > 0);
+  const double nao_cop_error = JsonNumber(ReadText(dir.File("summary.json")), "cop_error_mean_m");
+  CHECK(nao_cop_error > 1.2 * ideal_cop_error);
+  // The profile's sensors do not feed back into the open-loop walk: the same motion, to the digit.
+  CHECK(motion() == ideal_motion);
 }
 
 TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[walk]") {

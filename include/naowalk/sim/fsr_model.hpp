@@ -1,17 +1,23 @@
 #pragma once
-// The NAO's 8 foot force-sensitive resistors simulated from the contact forces on each sole.
-// Per foot, the 4 readings sum to the foot's normal contact force and their force-weighted centre
-// is the contact centre of pressure whenever that lies inside the sensors' quadrilateral
-// (bilinear weights); a CoP outside it is moved to the nearest point of the quadrilateral in the
-// bilinear parameters. Readings can saturate at a working range (the NAO's is 0-25 N).
+// The NAO's 8 foot force-sensitive resistors simulated from the contact forces on each sole, in
+// one of two ways:
+//  - ideal: per foot, the 4 readings sum to the foot's normal contact force and their
+//    force-weighted centre is the contact centre of pressure whenever that lies inside the
+//    sensors' quadrilateral (bilinear weights); a CoP outside it is moved to the nearest point of
+//    the quadrilateral in the bilinear parameters;
+//  - compliant sole (SoleOptions): each pad reads the pressure over its own area of a compliant
+//    layer carrying the foot's force (compliant_sole.hpp), so load beyond the pads goes unseen.
+// Readings can saturate at a working range (the NAO's is 0-25 N).
 // A seeded bias-and-noise model (off by default) reproduces the paper's observation (§4.3) that
 // sensors in the air read a small non-zero force.
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "naowalk/common/nao_layout.hpp"
+#include "naowalk/sim/compliant_sole.hpp"
 
 namespace naowalk::sim {
 
@@ -34,11 +40,13 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
 // The 8 readings, N, from each foot's normal force (N, >= 0) and CoP in its sole frame (m).
 class FsrModel {
  public:
-  // range_max: the largest reading, N (0: no saturation). Throws InputError for negative noise
-  // figures or a negative range. Draws the biases from seed.
-  FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed);
+  // range_max: the largest reading, N (0: no saturation); sole: the compliant sole, or none for
+  // the ideal sharing. Throws InputError for negative noise figures, a negative range or bad sole
+  // options. Draws the biases from seed.
+  FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed,
+           const std::optional<SoleOptions>& sole = std::nullopt);
 
-  // Readings for this physics step (advances the noise generator when noise is on).
+  // Readings for these contact forces (advances the noise generator when noise is on).
   FsrForces Read(const std::array<double, 2>& normal_force, const std::array<Vec2, 2>& p_S_cop);
 
   // The constant per-sensor biases, N.
@@ -49,6 +57,7 @@ class FsrModel {
   double range_max_;
   std::mt19937_64 rng_;
   FsrForces bias_ = FsrForces::Zero();
+  std::optional<std::array<CompliantSole, 2>> soles_;  // by Foot
 };
 
 }  // namespace naowalk::sim

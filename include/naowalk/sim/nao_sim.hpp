@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -12,6 +13,7 @@
 #include "naowalk/common/robot.hpp"
 #include "naowalk/model/urdf_model.hpp"
 #include "naowalk/sim/bullet_world.hpp"
+#include "naowalk/sim/compliant_sole.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 #include "naowalk/sim/imu_model.hpp"
@@ -41,6 +43,8 @@ struct SimOptions {
   double fsr_range_max = 0.0;
   bool quantise_encoders = false;  // measured angles on the encoders' 0.1 degree grid
   ImuOptions imu{};                // the torso IMU's rate, errors and delay (ideal by default)
+  // The FSRs under a compliant sole (compliant_sole.hpp); none: the ideal sharing (fsr_model.hpp).
+  std::optional<SoleOptions> sole;
   // Servo PD gains per joint: stiffness K = effort / servo_full_torque_error, so the PD asks for
   // the full effort at that tracking error; damping D = K x servo_damping_time.
   double servo_full_torque_error = 0.005;  // rad

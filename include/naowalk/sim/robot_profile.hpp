@@ -1,10 +1,12 @@
 #pragma once
 // Robot profiles: which simulated NAO runs. "ideal" is the exact robot (every sensor exact and
-// current); "nao" takes the NAO's sensor figures from a TOML file the user can read and change
+// current, the FSRs sharing each foot's force by its CoP); "nao" takes the NAO's sensor figures
+// (IMU, compliant sole under the FSRs) from a TOML file the user can read and change
 // (urdf/nao-robot.toml, each figure with its source next to it).
 
 #include <string>
 
+#include "naowalk/sim/compliant_sole.hpp"
 #include "naowalk/sim/imu_model.hpp"
 #include "naowalk/sim/nao_sim.hpp"
 
@@ -16,6 +18,7 @@ inline constexpr const char* kNaoRobotFile = "urdf/nao-robot.toml";
 // What a profile file sets.
 struct RobotProfile {
   ImuOptions imu;
+  SoleOptions sole;
 };
 
 // Reads a profile file: tables and keys as in urdf/nao-robot.toml, every key required. InputError
