@@ -95,6 +95,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   summary.margin_gt_min_m = stats.margin_gt_min_m;
   summary.margin_gt_mean_m = stats.MarginGroundTruthMean();
   summary.cop_error_mean_m = stats.CopErrorMean();
+  summary.cop_error_single_support_mean_m = stats.CopErrorSingleSupportMean();
   summary.cop_error_double_support_mean_m = stats.CopErrorDoubleSupportMean();
   summary.ik_failures = stats.ik_failures;
   summary.ik_iterations_mean = stats.IkIterationsMean();

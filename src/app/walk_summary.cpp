@@ -29,6 +29,7 @@ std::string SummaryJson(const WalkSummary& s) {
   number("margin_gt_min_m", s.margin_gt_min_m);
   number("margin_gt_mean_m", s.margin_gt_mean_m);
   number("cop_error_mean_m", s.cop_error_mean_m);
+  number("cop_error_single_support_mean_m", s.cop_error_single_support_mean_m);
   number("cop_error_double_support_mean_m", s.cop_error_double_support_mean_m);
   out << "  \"ik_failures\": " << s.ik_failures << ",\n";
   number("ik_iterations_mean", s.ik_iterations_mean);

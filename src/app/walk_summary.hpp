@@ -23,6 +23,7 @@ struct WalkSummary {
   double margin_gt_min_m = 0.0;           // ground truth: contact CoP to the soles' outline
   double margin_gt_mean_m = 0.0;
   double cop_error_mean_m = 0.0;  // |FSR CoP - contact CoP|
+  double cop_error_single_support_mean_m = 0.0;
   double cop_error_double_support_mean_m = 0.0;
   int ik_failures = 0;
   double ik_iterations_mean = 0.0;

@@ -49,6 +49,11 @@ double WalkStatistics::CopErrorMean() const {
   return cop_error_cycles == 0 ? 0.0 : cop_error_sum_m / cop_error_cycles;
 }
 
+double WalkStatistics::CopErrorSingleSupportMean() const {
+  const int single = cop_error_cycles - cop_error_double_support_cycles;
+  return single == 0 ? 0.0 : (cop_error_sum_m - cop_error_double_support_sum_m) / single;
+}
+
 double WalkStatistics::CopErrorDoubleSupportMean() const {
   return cop_error_double_support_cycles == 0
              ? 0.0

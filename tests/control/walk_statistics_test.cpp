@@ -90,6 +90,7 @@ TEST_CASE("Walk statistics: the FSR CoP against the contact CoP, all and double 
   CHECK(stats.cop_error_cycles == 2);
   CHECK(stats.CopErrorMean() == Approx(0.003));
   CHECK(stats.CopErrorDoubleSupportMean() == Approx(0.001));
+  CHECK(stats.CopErrorSingleSupportMean() == Approx(0.005));
 }
 
 TEST_CASE("Walk statistics: tracking RMS per joint", "[control]") {

@@ -47,6 +47,7 @@ struct WalkStatistics {
   double PositiveMarginFraction() const;  // of measured cycles
   double CopErrorMean() const;            // m; 0 without such cycles
   double CopErrorDoubleSupportMean() const;
+  double CopErrorSingleSupportMean() const;
   double IkIterationsMean() const;
   double CycleUsQuantile(double q) const;  // q in [0, 1]; nearest-rank
   LegAngles TrackingRms() const;           // rad per joint
