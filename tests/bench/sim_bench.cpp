@@ -16,6 +16,7 @@
 
 #include "naowalk/model/standing_pose.hpp"
 #include "naowalk/sim/nao_sim.hpp"
+#include "naowalk/sim/robot_profile.hpp"
 
 namespace {
 
@@ -56,20 +57,30 @@ struct Measured {
   bool fallen = false;
 };
 
-// Median time of one physics step of the standing NAO; writes the pose for the peer if asked.
+// Physics steps per 50 Hz controller cycle: the sensors are read once in each.
+constexpr int kStepsPerCycle = 20;
+
+// Median time of one physics step of the standing NAO, its sensors read as the controller does
+// (FSRs and IMU once per 20 ms): the median over control periods of their time over their steps.
+// Writes the pose for the peer if asked.
 Measured MeasureStanding(const naowalk::sim::SimOptions& options, const Settings& s,
                          const std::string* pose_path) {
   naowalk::sim::NaoSim sim(options);
   sim.PlaceStanding(naowalk::model::StandingLegAngles(sim.Model(), 0.30));
   if (pose_path != nullptr) WritePose(*pose_path, sim);
   for (int k = 0; k < s.warmup; ++k) sim.Advance(options.dt);
-  std::vector<double> us(static_cast<size_t>(s.steps));
-  for (int k = 0; k < s.steps; ++k) {
+  const int periods = std::max(1, s.steps / kStepsPerCycle);
+  std::vector<double> us(static_cast<size_t>(periods));
+  double sink = 0.0;
+  for (int k = 0; k < periods; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    sim.Advance(options.dt);
+    for (int j = 0; j < kStepsPerCycle; ++j) sim.Advance(options.dt);
+    sink += sim.ReadFsrs().sum() + sim.ReadImu().accel.z();
     const auto t1 = std::chrono::steady_clock::now();
-    us[static_cast<size_t>(k)] = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    us[static_cast<size_t>(k)] =
+        std::chrono::duration<double, std::micro>(t1 - t0).count() / kStepsPerCycle;
   }
+  if (!(sink > 0.0)) std::printf("(the sensors read nothing)\n");
   return {Median(us), sim.HasFallen()};
 }
 
@@ -115,6 +126,16 @@ int main(int argc, char** argv) {
       bullet.median_us, options.dt * 1e6 / bullet.median_us, bullet.fallen ? "yes" : "no");
   std::printf("ratio Bullet's solver / naowalk's solver time per step: %.2f\n",
               bullet.median_us / ours.median_us);
+  // The same world as the NAO profile: its IMU every step, its compliant soles at every read.
+  naowalk::sim::SimOptions nao = options;
+  naowalk::sim::ApplyRobotProfile("nao", NAOWALK_SOURCE_DIR "/urdf/nao-robot.toml", nao);
+  const Measured real = MeasureStanding(nao, s, nullptr);
+  std::printf(
+      "--robot nao (the above: --robot ideal): median %.1f us/step, real-time factor %.1f, "
+      "fallen %s\n",
+      real.median_us, options.dt * 1e6 / real.median_us, real.fallen ? "yes" : "no");
+  std::printf("ratio --robot nao / --robot ideal time per step: %.2f\n",
+              real.median_us / ours.median_us);
   if (!s.peer) return 0;
 
   std::ostringstream command;
