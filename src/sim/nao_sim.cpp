@@ -59,6 +59,8 @@ struct NaoSim::Impl {
   std::vector<int> servo_of_joint;  // model joint -> index into servos (master's for a mimic)
   std::vector<int> servo_joint;     // servo -> model joint
   std::vector<JointServo> servos;
+  std::vector<std::optional<JointActuator>> actuators;  // by servo: the leg drives, if any
+  LegAngles encoders = LegAngles::Zero();       // leg angles the boards read last (with actuators)
   std::array<int, kLegJointCount> leg_joint{};  // LegAngles index -> model joint
   int torso_link = 0;
   int imu_link = -1;
@@ -173,6 +175,16 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
   for (int i = 0; i < kLegJointCount; ++i) {
     s.leg_joint[static_cast<size_t>(i)] = model.JointIndex(kLegJointNames[static_cast<size_t>(i)]);
   }
+  s.actuators.resize(s.servos.size());
+  if (options.leg_actuators) {
+    for (int i = 0; i < kLegJointCount; ++i) {
+      const int servo = s.servo_of_joint[static_cast<size_t>(s.leg_joint[static_cast<size_t>(i)])];
+      if (s.actuators[static_cast<size_t>(servo)]) continue;  // RHipYawPitch: LHipYawPitch's motor
+      s.actuators[static_cast<size_t>(servo)].emplace(
+          (*options.leg_actuators)[static_cast<size_t>(i % kJointsPerLeg)], options.dt,
+          s.servos[static_cast<size_t>(servo)].Limits().max_effort);
+    }
+  }
   const int left_hyp = s.leg_joint[LegOffset(Foot::kLeft) + kHipYawPitch];
   const int right_hyp = s.leg_joint[LegOffset(Foot::kRight) + kHipYawPitch];
   if (model.joints[static_cast<size_t>(right_hyp)].mimic_of != left_hyp) {
@@ -225,6 +237,10 @@ void NaoSim::PoseRobot(const Iso3& X_W_torso, std::span<const double> q_joints) 
   s.world.SetState(X_W_torso, q_joints);
   for (size_t i = 0; i < s.servos.size(); ++i) {
     s.servos[i].Reset(s.world.JointPosition(s.servo_joint[i]));
+    if (s.actuators[i]) s.actuators[i]->Reset(s.world.JointPosition(s.servo_joint[i]));
+  }
+  for (int i = 0; i < kLegJointCount; ++i) {
+    s.encoders[i] = s.world.JointPosition(s.leg_joint[static_cast<size_t>(i)]);
   }
   s.ResetHistory();
 }
@@ -240,9 +256,24 @@ void NaoSim::Advance(double seconds) {
     for (size_t i = 0; i < s.servos.size(); ++i) {
       JointServo& servo = s.servos[i];
       servo.Advance(dt);
+      const int joint = s.servo_joint[i];
+      if (s.actuators[i]) {
+        const MotorCommand c =
+            s.actuators[i]->Step(TimeS(), servo.Setpoint(), s.world.JointPosition(joint),
+                                 s.world.JointVelocity(joint), servo.Stiffness());
+        s.world.SetJointMotor(joint, c.position, c.velocity, c.stiffness, c.damping, c.max_torque);
+        continue;
+      }
       const double stiffness = servo.Limits().max_effort / options_.servo_full_torque_error;
-      s.world.SetJointMotor(s.servo_joint[i], servo.Setpoint(), servo.SetpointVelocity(), stiffness,
+      s.world.SetJointMotor(joint, servo.Setpoint(), servo.SetpointVelocity(), stiffness,
                             stiffness * options_.servo_damping_time, servo.MaxTorque());
+    }
+    // The boards read their encoders when they update.
+    for (int i = 0; i < kLegJointCount; ++i) {
+      const int joint = s.leg_joint[static_cast<size_t>(i)];
+      const auto& actuator =
+          s.actuators[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(joint)])];
+      if (actuator && actuator->BoardUpdated()) s.encoders[i] = s.world.JointPosition(joint);
     }
     s.world.Step();
     ++s.steps;
@@ -266,7 +297,9 @@ LegAngles NaoSim::MeasuredLegAngles() const {
   const Impl& s = *impl_;
   LegAngles q;
   for (int i = 0; i < kLegJointCount; ++i) {
-    const double angle = s.world.JointPosition(s.leg_joint[static_cast<size_t>(i)]);
+    const double angle = options_.leg_actuators
+                             ? s.encoders[i]
+                             : s.world.JointPosition(s.leg_joint[static_cast<size_t>(i)]);
     q[i] = options_.quantise_encoders ? QuantiseEncoder(angle) : angle;
   }
   return q;

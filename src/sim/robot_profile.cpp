@@ -66,6 +66,9 @@ class TableReader {
     }
   }
 
+  // A key read elsewhere (a sub-table): Finish accepts it.
+  void Skip(const std::string& key) { read_.insert(key); }
+
  private:
   const toml::node& Node(const std::string& key) {
     read_.insert(key);
@@ -124,12 +127,44 @@ RobotProfile LoadRobotProfile(const std::string& path) {
   o.gyro_range = imu.Number("gyro_range", 0.0, 1000.0);
   o.accel_range = imu.Number("accel_range", 0.0, 1000.0);
   imu.Finish();
+  // The leg drives: figures common to the legs' joints, then one table per joint.
+  const toml::table& actuators = Table(path, root, "actuators");
+  TableReader common(path, actuators, "actuators");
+  ActuatorOptions shared;
+  shared.board_period_s = common.Number("board_period", 0.0, 0.1);
+  shared.command_latency_s = common.Number("command_latency", 0.0, 0.2);
+  shared.backlash_rad = common.Number("backlash", 0.0, 0.2);
+  shared.full_torque_error_rad = common.Number("full_torque_error", 1e-4, 0.5);
+  shared.damping_time_s = common.Number("damping_time", 0.0, 0.2);
+  shared.gear_efficiency = common.Number("gear_efficiency", 0.05, 1.0);
+  shared.motor_no_load_speed = common.Number("motor_no_load_speed", 1.0, 1e4);
+  shared.motor_stall_torque = common.Number("motor_stall_torque", 1e-4, 1.0);
+  std::array<ActuatorOptions, kJointsPerLeg> legs;
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    // The joint's name without its side: "HipYawPitch" ... "AnkleRoll".
+    const std::string name(kLegJointNames[static_cast<std::size_t>(j)].substr(1));
+    common.Skip(name);
+    const toml::node* node = actuators.get(name);
+    if (node == nullptr || !node->is_table()) {
+      throw InputError(path + ": no [actuators." + name + "] table");
+    }
+    TableReader joint(path, *node->as_table(), "actuators." + name);
+    ActuatorOptions& o = legs[static_cast<std::size_t>(j)];
+    o = shared;
+    o.response_time_s = joint.Number("response_time", 0.0, 0.5);
+    o.response_damping = joint.Number("response_damping", 0.05, 5.0);
+    o.response_speed = joint.Number("response_speed", 0.0, 100.0);
+    o.gear_ratio = joint.Number("gear_ratio", 1.0, 1000.0);
+    joint.Finish();
+  }
+  common.Finish();
+  profile.leg_actuators = legs;
   TableReader sole(path, Table(path, root, "sole"), "sole");
   profile.sole.pad_size = sole.Number("pad_size", 0.001, 0.03);
   profile.sole.pad_share = sole.Number("pad_share", 0.01, 0.99);
   sole.Finish();
   for (const auto& [key, node] : root) {
-    if (key.str() != "imu" && key.str() != "sole") {
+    if (key.str() != "imu" && key.str() != "sole" && key.str() != "actuators") {
       throw InputError(Where(path, node.source()) + ": unknown table or key " +
                        std::string(key.str()));
     }
@@ -147,6 +182,7 @@ void ApplyRobotProfile(const std::string& name, const std::string& file, SimOpti
     options.robot_file.clear();
     options.imu = ImuOptions{};
     options.sole.reset();
+    options.leg_actuators.reset();
     return;
   }
   if (name != "nao") {
@@ -158,6 +194,7 @@ void ApplyRobotProfile(const std::string& name, const std::string& file, SimOpti
   options.robot_file = path;
   options.imu = profile.imu;
   options.sole = profile.sole;
+  options.leg_actuators = profile.leg_actuators;
 }
 
 }  // namespace naowalk::sim

@@ -132,10 +132,48 @@ double LargestFsrReading(const std::vector<naowalk::stability_t>& stability) {
 
 }  // namespace
 
-TEST_CASE("The default walk: 8 steps, no fall, margin > 0, IK on every cycle, 50 Hz log",
+TEST_CASE("The default walk on the NAO: 8 steps, no fall, IK on every cycle, the drives lagging",
+          "[walk]") {
+  TempDir dir("walk-default-nao");
+  const Run run = Naowalk(dir, WalkArgs(dir, ""));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  INFO(summary);
+  CHECK(JsonNumber(summary, "steps_completed") == 8);
+  CHECK(JsonNumber(summary, "fell") == 0);
+  CHECK(JsonNumber(summary, "distance_m") >= 0.8 * JsonNumber(summary, "distance_planned_m"));
+  CHECK(JsonNumber(summary, "ik_failures") == 0);
+  // The measured margin is positive for most cycles, and the true one never far below zero.
+  CHECK(JsonNumber(summary, "margin_positive_fraction") > 0.5);
+  CHECK(JsonNumber(summary, "margin_gt_min_m") > -0.01);
+  // The drives lag the joint controllers' setpoints by tens of milliseconds: the tracking error
+  // (reference - measured) is degrees, where the ideal servos keep it at fractions of one.
+  const std::regex knee("\"LKneePitch\": ([-+0-9.eE]+)");
+  std::smatch match;
+  REQUIRE(std::regex_search(summary, match, knee));
+  CHECK(std::stod(match[1]) > 0.01);
+  const DecodedWalk walk = DecodeWalk(dir);
+  // The encoders are read every 10 ms: forward kinematics of what they read misses the truth by
+  // up to about a centimetre at the swing sole.
+  const double fk = FkDistanceFromTruth(walk);
+  CHECK(fk > 1e-4);
+  CHECK(fk < 0.02);
+  // The ZMP from the momentum rate and the contact CoP are still one point on flat ground, to
+  // the finite difference over a 1 ms step of the faster drive dynamics.
+  double zmp_cop_distance = 0.0;
+  for (const naowalk::sim_truth_t& t : walk.truth) {
+    if (t.total_force <= 0.5) continue;
+    zmp_cop_distance =
+        std::max(zmp_cop_distance, std::hypot(t.zmp_W[0] - t.cop_W[0], t.zmp_W[1] - t.cop_W[1]));
+  }
+  CHECK(zmp_cop_distance < 0.02);
+}
+
+TEST_CASE("The ideal robot's default walk: margin > 0, estimates on the truth, 50 Hz log",
           "[walk]") {
   TempDir dir("walk-default");
-  const Run run = Naowalk(dir, WalkArgs(dir, ""));
+  const Run run = Naowalk(dir, WalkArgs(dir, "--robot ideal"));
   INFO(run.err);
   REQUIRE(run.exit_code == 0);
   const std::string summary = ReadText(dir.File("summary.json"));
@@ -308,8 +346,8 @@ TEST_CASE("--robot: IMU and FSRs against the truth, exact or as the NAO's", "[wa
   CHECK(little > 0);
   const double nao_cop_error = JsonNumber(ReadText(dir.File("summary.json")), "cop_error_mean_m");
   CHECK(nao_cop_error > 1.2 * ideal_cop_error);
-  // The profile's sensors do not feed back into the open-loop walk: the same motion, to the digit.
-  CHECK(motion() == ideal_motion);
+  // The NAO's drives move the robot differently: the same plan, another motion.
+  CHECK(motion() != ideal_motion);
 }
 
 TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[walk]") {
@@ -333,7 +371,8 @@ TEST_CASE(
   };
   const auto walk = [](const std::string& name, const std::string& flags) {
     TempDir dir("walk-physics-" + name);
-    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off " + flags));
+    // The ideal robot: the two solvers' agreement is not blurred by the drives' dynamics.
+    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off --robot ideal " + flags));
     INFO(flags << ": " << run.err);
     REQUIRE(run.exit_code == 0);
     const DecodedWalk log = DecodeWalk(dir);
@@ -382,7 +421,9 @@ TEST_CASE(
   };
   const auto walk = [&](const std::string& flag) {
     TempDir dir("walk-encoders-" + flag);
-    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off --encoders " + flag));
+    // The ideal robot's encoders are current: only the quantisation parts FK from the truth.
+    const Run run =
+        Naowalk(dir, WalkArgs(dir, "--steps 3 --timing off --robot ideal --encoders " + flag));
     INFO(run.err);
     REQUIRE(run.exit_code == 0);
     const DecodedWalk log = DecodeWalk(dir);

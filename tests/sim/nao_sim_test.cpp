@@ -334,6 +334,7 @@ TEST_CASE("the IMU reads the torso's truth: exact on the ideal robot, late and n
 
   SimOptions nao_options;
   ApplyRobotProfile("nao", "", nao_options);
+  nao_options.leg_actuators.reset();  // the IMU alone: a robot that stands still
   NaoSim nao(nao_options);
   nao.PlaceStanding(model::StandingLegAngles(nao.Model(), kStandingHeight));
   nao.Advance(0.205);
@@ -342,6 +343,39 @@ TEST_CASE("the IMU reads the torso's truth: exact on the ideal robot, late and n
   CHECK(reading.accel != nao.Truth().imu.specific_force_imu);
   // Off the truth by no more than gain error, bias and a few noise sigmas.
   CHECK((reading.accel - nao.Truth().imu.specific_force_imu).norm() < 0.01 * 9.81 + 0.17 + 0.15);
+}
+
+}  // namespace
+}  // namespace naowalk::sim
+
+namespace naowalk::sim {
+namespace {
+
+TEST_CASE("the NAO's knees give under the standing load by load over stiffness, beyond the play",
+          "[sim]") {
+  SimOptions options;
+  ApplyRobotProfile("nao", "", options);
+  NaoSim nao(options);
+  const LegAngles q = model::StandingLegAngles(nao.Model(), kStandingHeight);
+  nao.PlaceStanding(q);
+  nao.Advance(1.0);
+  REQUIRE_FALSE(nao.HasFallen());
+  const ActuatorOptions& knee = (*options.leg_actuators)[kKneePitch];
+  for (const char* joint : {"LKneePitch", "RKneePitch"}) {
+    INFO(joint);
+    const int j = nao.Model().JointIndex(joint);
+    const double effort = nao.Model().joints[static_cast<size_t>(j)].max_effort;
+    const double stiffness = effort / knee.full_torque_error_rad;  // N m/rad
+    const double torque = nao.JointTorque(joint);
+    // Standing still, the motor side rests at the setpoint; the link gives by the play's half
+    // and then by torque / stiffness.
+    const double deflection = nao.JointSetpoint(joint) - nao.JointAngle(joint);
+    CHECK(std::abs(torque) > 0.3);  // the knees carry the body
+    CHECK(deflection ==
+          Approx(torque / stiffness + std::copysign(0.5 * knee.backlash_rad, torque)).margin(2e-4));
+    // A sag of more than half a degree, where the ideal servo gives less than 0.1 degree.
+    CHECK(std::abs(deflection) > 0.01);
+  }
 }
 
 }  // namespace

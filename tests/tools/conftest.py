@@ -58,11 +58,12 @@ def naowalk_walk():
 
 @pytest.fixture(scope="session")
 def short_walk(naowalk_walk, tmp_path_factory):
-    """A real 2-step walk: (log path, summary dict, exit code)."""
+    """A real 2-step walk of the ideal robot (exact, current sensors, so the tools' estimates can
+    be checked against the truth exactly): (log path, summary dict, exit code)."""
     out = tmp_path_factory.mktemp("short_walk")
     log = out / "walk.lcmlog"
-    walk = subprocess.run([naowalk_walk, "walk", "--steps", "2", "--seed", "1", "--log", str(log),
-                           "--out", str(out), "--quiet"], capture_output=True, text=True, timeout=900)
+    walk = subprocess.run([naowalk_walk, "walk", "--steps", "2", "--seed", "1", "--robot", "ideal",
+                           "--log", str(log), "--out", str(out), "--quiet"], capture_output=True, text=True, timeout=900)
     assert walk.returncode in (0, 1), walk.stderr
     with open(out / "summary.json") as stream:
         return str(log), json.load(stream), walk.returncode

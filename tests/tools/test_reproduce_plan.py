@@ -1,13 +1,16 @@
-"""tools/reproduce's plan without running walks: the figures, the flags of each run, and that
-runs with the same parameters are planned once."""
+"""tools/reproduce's plan without running walks: the figures, the flags of each run, that runs
+with the same parameters are planned once, and the robot profiles of --robots."""
+import types
+
 import pytest
 
+from conftest import run_tool
 from naowalk_tools import experiments, reproduce
 from naowalk_tools.errors import ToolError
 
 BASE = {"sx": 0.035, "sy": 0.05, "ts": 1.5, "td": 0.75, "zc": 0.30, "zm": 0.05, "y-off": 0.016, "steps": 8,
         "ik": "lm", "speed-fraction": 0.5, "measure": True, "z-eps": 0.01, "angles": "reference",
-        "fsr-filter": True, "fsr-noise": 0.0, "fsr-range": 0.0, "encoders": "exact", "dt": 0.001,
+        "fsr-filter": True, "fsr-noise": 0.0, "fsr-range": 0.0, "encoders": "exact", "robot": "nao", "dt": 0.001,
         "solver": "naowalk", "solver-iterations": 20, "friction": 0.9,
         "self-collision": True, "seed": 1}
 
@@ -78,3 +81,92 @@ def test_walk_flags_go_to_every_run_before_its_own_settings():
         assert spec.flags[spec.flags.index("--solver", 4) + 1] == "bullet", spec.name
     with pytest.raises(ToolError, match="--log is set per run"):
         reproduce.parse_args(["--log", "x.lcmlog"])
+
+
+def _flag_values(flags, name):
+    return [flags[i + 1] for i, flag in enumerate(flags) if flag == name]
+
+
+def test_the_plan_of_each_robot_passes_its_robot_to_every_run():
+    walk_flags = ["--solver", "bullet"]
+    names = {}
+    for robot in ("nao", "ideal"):
+        base = dict(BASE, robot=robot)
+        plan = reproduce.Plan(base, experiments.figures(base))
+        specs = plan.specs(False, walk_flags, robot) + plan.specs(True, walk_flags, robot)
+        assert len(specs) > 20
+        for spec in specs:
+            assert _flag_values(spec.flags, "--robot") == [robot], spec.name
+            assert spec.name.startswith(robot + "/"), spec.name
+            assert spec.flags[:2] == walk_flags, spec.name
+        # The runs of a robot differ from its standard walk in their settings, not in the robot.
+        assert all(settings["robot"] == robot for settings in plan.settings.values())
+        names[robot] = {spec.name.split("/", 1)[1] for spec in specs}
+    assert names["nao"] == names["ideal"]
+
+
+def test_the_robot_comes_from_the_standard_walks_params():
+    params = types.SimpleNamespace(**{field: BASE[flag] for flag, field in reproduce.FLAG_FIELDS})
+    params.robot = "ideal"
+    assert reproduce.base_settings(params)["robot"] == "ideal"
+    flags = reproduce.settings_flags(reproduce.base_settings(params))
+    assert _flag_values(flags, "--robot") == ["ideal"] and "--robot-file" not in flags
+
+
+def test_robots_option():
+    assert reproduce.parse_args([])[0].robots == ["nao", "ideal"]
+    assert reproduce.parse_args(["--robots", "ideal, nao"])[0].robots == ["ideal", "nao"]
+    assert reproduce.parse_args(["--robots", "ideal"])[0].robots == ["ideal"]
+    for bad in ("nao,robot", "NAO", "nao,nao", ",", ""):
+        with pytest.raises(ToolError, match="--robots"):
+            reproduce.parse_args(["--robots", bad])
+
+
+def test_robot_walk_flag_is_refused_and_robot_file_passes_to_nao_only():
+    for flags in (["--robot", "ideal"], ["--robot=nao"], ["--quick", "--robot", "nao"]):
+        with pytest.raises(ToolError, match="--robots"):
+            reproduce.parse_args(flags)
+    args, walk_flags = reproduce.parse_args(["--robot-file", "my.toml", "--sx", "0.03"])
+    assert walk_flags == ["--robot-file", "my.toml", "--sx", "0.03"] and args.robots == ["nao", "ideal"]
+    assert reproduce.robot_walk_flags("nao", walk_flags) == walk_flags
+    # naowalk walk refuses --robot-file with --robot ideal.
+    assert reproduce.robot_walk_flags("ideal", walk_flags) == ["--sx", "0.03"]
+    assert reproduce.robot_walk_flags("ideal", ["--robot-file=my.toml", "--sx", "0.03"]) == ["--sx", "0.03"]
+
+
+def _assert_one_line(result, *words):
+    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("tools/reproduce: "), result.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
+def test_bad_robots_give_one_clear_line(tmp_path):
+    _assert_one_line(run_tool("reproduce", "--robots", "nao,bogus", "--out", tmp_path), "--robots", "bogus")
+    _assert_one_line(run_tool("reproduce", "--robot", "ideal", "--out", tmp_path), "--robot ", "--robots")
+    assert not (tmp_path / "runs").exists()
+
+
+def _fake_robot(robot, claim_verdicts):
+    """A robot's share of a reproduction with one figure whose claims give claim_verdicts
+    ({source: verdict}; a claim without "measured" uses the ground truth only)."""
+    claims = [experiments.Claim("finding %d" % n, "rule %d" % n, lambda runs, source, v=v: v[source],
+                                lambda runs: "%s found" % robot, sources=tuple(v))
+              for n, v in enumerate(claim_verdicts)]
+    figure = experiments.Figure("10", "a figure", "margin", [("a", {})], claims)
+    return types.SimpleNamespace(robot=robot, figures=[figure], runs_by_figure={"10": {}})
+
+
+def test_findings_give_each_robot_its_verdict_columns_and_counts():
+    measured, truth = experiments.MEASURED, experiments.GROUND_TRUTH
+    robots = [_fake_robot("nao", [{measured: True, truth: False}, {truth: True}, {measured: None, truth: False}]),
+              _fake_robot("ideal", [{measured: False, truth: True}, {truth: False}, {measured: False, truth: False}])]
+    lines = reproduce._findings(robots)
+    rows = [[cell.strip() for cell in line.strip("|").split("|")] for line in lines if line.startswith("| 10 |")]
+    assert rows == [
+        ["10", "finding 0", "rule 0", "nao found", "ideal found", "**yes**", "**no**", "**no**", "**yes**"],
+        ["10", "finding 1", "rule 1", "nao found", "ideal found", "—", "**yes**", "—", "**no**"],
+        ["10", "finding 2", "rule 2", "nao found", "ideal found", "**n/a**", "**no**", "**no**", "**no**"]]
+    assert "- nao: 2 yes, 0 no, 1 n/a." in lines and "- ideal: 0 yes, 3 no, 0 n/a." in lines

@@ -1,6 +1,8 @@
 """The tools on real walks of build/naowalk (skipped, with the reason, while it has no walk):
-a short walk read and plotted, a sweep over two values, and reproduce --quick."""
+a short walk read and plotted, a sweep over two values, and reproduce --quick (both robots side by side,
+and one robot)."""
 import csv
+import json
 import os
 import re
 
@@ -74,6 +76,16 @@ def test_sweep_over_two_values(naowalk_walk, tmp_path):
     assert_plot_png(str(tmp_path / "margin.png"))
 
 
+ROBOTS = ("nao", "ideal")
+VERDICTS = ("**yes**", "**no**", "**n/a**", "—")
+
+
+def _findings_rows(report):
+    """The cells of the findings table's rows."""
+    return [[cell.strip() for cell in line.strip().strip("|").split("|")]
+            for line in report.splitlines() if re.match(r"^\| \d\d \|", line)]
+
+
 def test_reproduce_quick_writes_a_report_with_its_figures(naowalk_walk, tmp_path):
     result = run_tool("reproduce", "--quick", "--out", tmp_path)
     assert result.returncode == 0, result.stderr
@@ -82,11 +94,69 @@ def test_reproduce_quick_writes_a_report_with_its_figures(naowalk_walk, tmp_path
     images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", report)
     for number in range(10, 25):
         assert "## Figure %d:" % number in report
-    assert {"fig%d.png" % n for n in range(10, 25)} <= set(images) | {"fig23.png"}
+    for robot in ROBOTS:
+        assert ({"fig%d_%s.png" % (n, robot) for n in range(10, 25)} | {"fig_ground_truth_%s.png" % robot}
+                <= set(images))
     for image in images:
         assert_plot_png(str(tmp_path / image))
-    rows = [line for line in report.splitlines() if re.match(r"^\| \d\d \|", line)]
+    rows = _findings_rows(report)
     assert len(rows) >= 20
-    for row in rows:
-        cells = [cell.strip() for cell in row.strip("|").split("|")]
-        assert cells[-2] in ("**yes**", "**no**", "**n/a**", "—") and cells[-1] in ("**yes**", "**no**", "**n/a**", "—")
+    for cells in rows:
+        # Figure, finding, rule, what each robot's runs found, then each robot's two verdicts.
+        assert len(cells) == 3 + 3 * len(ROBOTS), cells
+        assert all(cell in VERDICTS for cell in cells[-4:]), cells
+
+
+def test_reproduce_puts_the_robots_side_by_side(naowalk_walk, tmp_path):
+    result = run_tool("reproduce", "--quick", "--figures", "10,22", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    with open(tmp_path / "REPORT.md") as stream:
+        report = stream.read()
+    header = next(line for line in report.splitlines() if line.startswith("| Figure |"))
+    assert [cell.strip() for cell in header.strip("|").split("|")][3:] == [
+        "nao: simulation found", "ideal: simulation found", "nao: measured", "nao: ground truth",
+        "ideal: measured", "ideal: ground truth"]
+    rows = _findings_rows(report)
+    assert [cells[0] for cells in rows] == ["10", "10", "22"]
+    tallies = {}
+    for robot, first in zip(ROBOTS, (5, 7)):
+        match = re.search(r"^- %s: (\d+) yes, (\d+) no, (\d+) n/a\.$" % robot, report, re.M)
+        assert match, robot
+        tallies[robot] = [int(n) for n in match.groups()]
+        # The counts are those of the robot's own verdict columns.
+        words = [cells[first] if cells[first] != "—" else cells[first + 1] for cells in rows]
+        assert tallies[robot] == [words.count("**%s**" % word) for word in ("yes", "no", "n/a")], robot
+        assert "### %s" % robot in report and "fig10_%s.png" % robot in report
+    # Each robot's runs ran that robot, in its own folder.
+    for robot in ROBOTS:
+        runs = sorted(os.listdir(tmp_path / "runs" / robot))
+        assert runs == ["baseline", "fsr-filter=off_fsr-noise=0.5", "fsr-noise=0.5"]
+        for run in runs:
+            with open(tmp_path / "runs" / robot / run / "command.txt") as stream:
+                command = stream.read().split()
+            assert [command[i + 1] for i, flag in enumerate(command) if flag == "--robot"] == [robot], command
+            assert logreader.read_log(str(tmp_path / "runs" / robot / run / "walk.lcmlog")).params.robot == robot
+    # The FSR CoP table has a row per robot with the standard walk's summary values.
+    section = report.split("## FSR CoP against the contact CoP", 1)[1].split("\n## ", 1)[0]
+    with open(tmp_path / "runs.csv", newline="") as stream:
+        rows = list(csv.DictReader(stream))
+    assert sorted((row["robot"], row["run"]) for row in rows) == sorted(
+        (robot, run) for robot in ROBOTS for run in ("baseline", "fsr-filter=off_fsr-noise=0.5", "fsr-noise=0.5"))
+    for robot in ROBOTS:
+        baseline = next(row for row in rows if row["robot"] == robot and row["run"] == "baseline")
+        with open(tmp_path / "runs" / robot / "baseline" / "summary.json") as stream:
+            summary = json.load(stream)
+        values = ["%.1f mm" % (round(summary[key] * 1e3, 1) + 0.0) for key in (
+            "cop_error_mean_m", "cop_error_single_support_mean_m", "cop_error_double_support_mean_m")]
+        assert "| %s | %s |" % (robot, " | ".join(values)) in section, (robot, section)
+        assert float(baseline["cop_error_mean_m"]) == summary["cop_error_mean_m"]
+
+
+def test_reproduce_with_one_robot(naowalk_walk, tmp_path):
+    result = run_tool("reproduce", "--quick", "--figures", "22", "--robots", "ideal", "--out", tmp_path)
+    assert result.returncode == 0, result.stderr
+    with open(tmp_path / "REPORT.md") as stream:
+        report = stream.read()
+    assert "ideal: measured | ideal: ground truth |" in report and "nao:" not in report
+    assert re.search(r"^- ideal: \d+ yes, \d+ no, \d+ n/a\.$", report, re.M)
+    assert os.listdir(tmp_path / "runs") == ["ideal"]

@@ -394,9 +394,9 @@ class Figure:
         self.number, self.title, self.kind, self.runs, self.claims = number, title, kind, runs, claims
         self.timing, self.note = timing, note
 
-    @property
-    def file(self):
-        return "fig%s.png" % self.number
+    def file(self, robot):
+        """The plot's file name for one robot profile, e.g. fig10_nao.png."""
+        return "fig%s_%s.png" % (self.number, robot)
 
 
 def _cm(value):

@@ -1,13 +1,17 @@
-"""tools/reproduce [--out DIR] [--quick] [--steps N] [--figures 10,15,...] [--jobs N]
-[--naowalk PATH] [WALK FLAGS]: runs the experiments of the paper's §4.3-4.5 (Figures 10-24) in simulation and
-writes DIR/REPORT.md with every figure, a table of the paper's findings against what the
-simulation found, and the verdicts computed by the stated rules (experiments.py, verdicts.py).
+"""tools/reproduce [--out DIR] [--quick] [--steps N] [--figures 10,15,...] [--robots nao,ideal]
+[--jobs N] [--naowalk PATH] [WALK FLAGS]: runs the experiments of the paper's §4.3-4.5 (Figures
+10-24) in simulation and writes DIR/REPORT.md with every figure, a table of the paper's findings
+against what the simulation found, and the verdicts computed by the stated rules (experiments.py,
+verdicts.py).
 
-First the standard walk (naowalk walk's defaults, seed 1) runs; its NAOWALK_PARAMS give the base
-parameters every other run changes. Runs with the same parameters are run once. Runs that
-measure controller time (Figures 20-21) run one at a time after the others. Other arguments are
-walk flags for every walk (e.g. --solver bullet --friction 0.5): the paper's experiments on another
-standard walk."""
+The whole experiment plan runs once per robot profile of --robots (naowalk walk --robot: nao, the
+NAO's sensor models; ideal, exact sensors), into DIR/runs/<robot>/<run>/, and the report puts the
+robots side by side. For each robot, first its standard walk (naowalk walk's defaults, seed 1)
+runs; its NAOWALK_PARAMS give the base parameters every other run of that robot changes. Runs of a
+robot with the same parameters are run once. Runs that measure controller time (Figures 20-21) run
+one at a time after the others. Other arguments are walk flags for every walk (e.g. --solver
+bullet --friction 0.5): the paper's experiments on another standard walk; --robot-file goes to the
+nao runs only (naowalk walk refuses it with --robot ideal)."""
 import argparse
 import math
 import os
@@ -21,12 +25,18 @@ from .errors import ToolError, run_main
 PROGRAM = "tools/reproduce"
 QUICK_STEPS = 2
 SEED = 1
+# naowalk walk's robot profiles, and what each simulates (the report's words).
+ROBOTS = {"nao": "the NAO's sensor models (torso IMU; FSRs as pads in a compliant sole)",
+          "ideal": "exact sensors"}
+DEFAULT_ROBOTS = "nao,ideal"
+# Walk flags with a value that go only to the robots that use them.
+ROBOT_ONLY_FLAGS = {"--robot-file": ("nao",)}
 # Walk flag -> walk_params_t field, in the order the flags are passed.
 FLAG_FIELDS = [
     ("sx", "sx"), ("sy", "sy"), ("ts", "ts"), ("td", "td"), ("zc", "zc"), ("zm", "zm"), ("y-off", "y_off"),
     ("steps", "steps"), ("ik", "ik_method"), ("speed-fraction", "speed_fraction"), ("measure", "measure"),
     ("z-eps", "z_eps"), ("angles", "angles_source"), ("fsr-filter", "fsr_filter"), ("fsr-noise", "fsr_noise"),
-    ("fsr-range", "fsr_range"), ("encoders", "encoders"),
+    ("fsr-range", "fsr_range"), ("encoders", "encoders"), ("robot", "robot"),
     ("dt", "dt"), ("solver", "solver"), ("solver-iterations", "solver_iterations"), ("friction", "friction"),
     ("self-collision", "self_collision"),
     ("seed", "seed"),
@@ -104,11 +114,45 @@ class Plan:
     def _key(timing, settings):
         return (timing, tuple(sorted(settings.items())))
 
-    def specs(self, timing, walk_flags=()):
+    def specs(self, timing, walk_flags=(), folder=""):
         """RunSpecs of the runs other than the baseline, with (timing) or without controller timing;
-        walk_flags come first, so a run's own settings win over them."""
-        return [runner.RunSpec(name, list(walk_flags) + settings_flags(self.settings[name]))
+        walk_flags come first, so a run's own settings win over them. folder: prefix of the run
+        names (a robot's folder, e.g. "nao" gives "nao/sx=0.025")."""
+        return [runner.RunSpec(os.path.join(folder, name), list(walk_flags) + settings_flags(self.settings[name]))
                 for key, name in self.names.items() if key[0] == timing and name != "baseline"]
+
+
+def parse_robots(text):
+    """The robot profiles of --robots "nao,ideal", in the given order; ToolError if a name is not
+    a profile, is repeated, or there is none."""
+    names = [part.strip() for part in text.split(",") if part.strip()]
+    if not names or any(name not in ROBOTS for name in names) or len(set(names)) != len(names):
+        raise ToolError("--robots takes a comma-separated list of %s, each at most once, got '%s'"
+                        % (", ".join(ROBOTS), text))
+    return names
+
+
+def _split_robot_flags(robot, walk_flags):
+    """(kept, left out): walk_flags without and with the ROBOT_ONLY_FLAGS (and their values) of
+    other robots."""
+    kept, left_out, i = [], [], 0
+    while i < len(walk_flags):
+        flag = walk_flags[i]
+        name = flag.split("=", 1)[0]
+        if name in ROBOT_ONLY_FLAGS and robot not in ROBOT_ONLY_FLAGS[name]:
+            width = 1 if "=" in flag else 2
+            left_out += walk_flags[i:i + width]
+            i += width
+            continue
+        kept.append(flag)
+        i += 1
+    return kept, left_out
+
+
+def robot_walk_flags(robot, walk_flags):
+    """The walk flags for robot's runs: walk_flags without the ROBOT_ONLY_FLAGS (and their values)
+    of other robots (--robot-file goes to the nao runs only)."""
+    return _split_robot_flags(robot, walk_flags)[0]
 
 
 def parse_args(argv):
@@ -122,6 +166,9 @@ def parse_args(argv):
     parser.add_argument("--steps", type=int, default=None, help="steps per walk (overrides --quick)")
     parser.add_argument("--figures", default=None, metavar="N,N,...",
                         help="only these figures, e.g. 10,15 (default: 10-24)")
+    parser.add_argument("--robots", default=DEFAULT_ROBOTS, metavar="ROBOT,...",
+                        help="robot profiles to run every experiment with (naowalk walk --robot), side by side in "
+                             "the report: %s (default %%(default)s)" % ", ".join(ROBOTS))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="walks run at the same time (default %(default)s); timing runs go one at a time")
     parser.add_argument("--naowalk", default=None, help="naowalk executable (default $NAOWALK_BIN, else build/naowalk)")
@@ -131,6 +178,9 @@ def parse_args(argv):
     if args.steps is not None and args.steps < 1:
         raise ToolError("--steps must be >= 1, got %d" % args.steps)
     runner.check_walk_flags(walk_flags)
+    if any(flag.split("=", 1)[0] == "--robot" for flag in walk_flags):
+        raise ToolError("--robot is set per run by the tool; choose the robots with --robots (e.g. --robots ideal)")
+    args.robots = parse_robots(args.robots)
     return args, walk_flags
 
 
@@ -145,12 +195,13 @@ def select_figures(all_figures, text):
     return [figure for figure in all_figures if figure.number in wanted]
 
 
-def _plot_figure(figure, runs, path):
-    """Draws the figure's plot from its runs (label -> RunData); returns False if no run has a log."""
+def _plot_figure(figure, runs, path, robot):
+    """Draws the figure's plot from one robot's runs (label -> RunData); returns False if no run has
+    a log."""
     logged = [(label, runs[label].log) for label, _ in figure.runs if runs[label].log is not None]
     if not logged:
         return False
-    title = "Figure %s: %s" % (figure.number, figure.title)
+    title = "Figure %s (robot %s): %s" % (figure.number, robot, figure.title)
     labelled = [("%s (%s)" % (label, experiments.outcome(runs[label])), log) for label, log in logged]
     if figure.kind == "margin":
         plots.plot_margin_overlay(labelled, path, title)
@@ -162,6 +213,21 @@ def _plot_figure(figure, runs, path):
         joint = figure.kind.split(":", 1)[1]
         plots.plot_tracking_single(logged[0][1], joint, title, path)
     return True
+
+
+class RobotRuns:
+    """One robot profile's share of the reproduction: its walk flags, standard walk's log, figures
+    and plan, its runs (run name -> RunData, in the order they ran), the runs of each figure
+    (number -> label -> RunData) and the plots drawn (figure number or "gt" -> bool)."""
+
+    def __init__(self, robot, walk_flags):
+        self.robot, self.walk_flags = robot, walk_flags
+        self.base_log, self.figures, self.plan = None, [], None
+        self.all_runs, self.runs_by_figure, self.plotted = {}, {}, {}
+
+    @property
+    def ground_truth_file(self):
+        return "fig_ground_truth_%s.png" % self.robot
 
 
 def _cell(text):
@@ -206,23 +272,98 @@ def _tracking_line(run):
         "%s %.2f deg" % (joint, math.degrees(value)) for joint, value in run.tracking.items()) + "."
 
 
-def write_report(path, args, walk_flags, plan, figures, runs_by_figure, plotted, all_runs, base_log):
-    params = base_log.params
-    walk_flags_text = ", then `%s`" % " ".join(shlex.quote(f) for f in walk_flags) if walk_flags else ""
+def _settings_text(base, flags):
+    return ", ".join("%s %s" % (flag, format_value(base[flag])) for flag in flags)
+
+
+def _standard_walk_lines(walk_flags, robots):
+    """The report's paragraph on the standard walk: its settings (those shared by every robot, then
+    each robot's own) and the robot profiles."""
+    flags_text = ", then `%s`" % " ".join(shlex.quote(f) for f in walk_flags) if walk_flags else ""
+    first = robots[0].plan.base
+    flags = [flag for flag, _ in FLAG_FIELDS if flag != "robot"]
+    shared = [flag for flag in flags if all(r.plan.base[flag] == first[flag] for r in robots)]
+    own = [flag for flag in flags if flag not in shared]
+    text = "Standard walk (naowalk walk's defaults, seed %d%s), the same for every robot: %s." % (
+        SEED, flags_text, _settings_text(first, shared))
+    if own:
+        text += " Each robot's own: " + "; ".join(
+            "%s: %s" % (r.robot, _settings_text(r.plan.base, own)) for r in robots) + "."
+    lines = [text, "", "Every experiment runs once per robot profile (`--robots %s`, naowalk walk `--robot`):"
+             % ",".join(r.robot for r in robots), ""]
+    for r in robots:
+        params = r.base_log.params
+        source = ", figures from `%s`" % params.robot_file if params.robot_file else ""
+        dropped = _split_robot_flags(r.robot, walk_flags)[1]
+        left_out = "; its runs leave out `%s`" % " ".join(shlex.quote(f) for f in dropped) if dropped else ""
+        lines.append("- **%s**: %s%s%s." % (r.robot, ROBOTS[r.robot], source, left_out))
+    return lines + [""]
+
+
+def _findings(robots):
+    """The findings table and the per-robot agreement counts, as report lines."""
+    lines = ["| Figure | Paper's finding | Rule | "
+             + " | ".join("%s: simulation found" % r.robot for r in robots) + " | "
+             + " | ".join("%s: measured | %s: ground truth" % (r.robot, r.robot) for r in robots) + " |",
+             "| --- | --- | --- |" + " --- |" * (3 * len(robots))]
+    tally = {r.robot: {True: 0, False: 0, None: 0} for r in robots}
+    for index, figure in enumerate(robots[0].figures):
+        for number, claim in enumerate(figure.claims):
+            found, verdict_cells = [], []
+            for r in robots:
+                runs = r.runs_by_figure[figure.number]
+                own = r.figures[index].claims[number]
+                result = own.verdicts(runs)
+                tally[r.robot][result[experiments.MEASURED] if result[experiments.MEASURED] != "-" else
+                               result[experiments.GROUND_TRUTH]] += 1
+                found.append(_cell(own.found(runs)))
+                verdict_cells += [_verdict_cell(result[experiments.MEASURED]),
+                                  _verdict_cell(result[experiments.GROUND_TRUTH])]
+            lines.append("| %s | %s | %s | %s | %s |" % (figure.number, _cell(claim.text), _cell(claim.rule),
+                                                         " | ".join(found), " | ".join(verdict_cells)))
+    lines += ["", "Findings agreeing on the margin the paper measured (or on the only applicable margin), per robot:",
+              ""]
+    lines += ["- %s: %d yes, %d no, %d n/a." % (r.robot, tally[r.robot][True], tally[r.robot][False],
+                                                 tally[r.robot][None]) for r in robots]
+    return lines + [""]
+
+
+def _cop_error_lines(robots):
+    """The table of the FSR CoP's distance from the contact CoP in each robot's standard walk."""
+    keys = ("cop_error_mean_m", "cop_error_single_support_mean_m", "cop_error_double_support_mean_m")
+    lines = ["## FSR CoP against the contact CoP (not in the paper)", "",
+             "Standard walk of each robot: |FSR CoP - contact-force CoP|, the mean over the cycles that have both "
+             "(summary.json `%s`; 0 when a phase has no such cycle). Double support: every cycle not in single "
+             "support." % "`, `".join(keys), "",
+             "| robot | mean | single support | double support |", "| --- | --- | --- | --- |"]
+    for r in robots:
+        summary = r.all_runs["baseline"].result.summary or {}
+        values = [summary.get(key) for key in keys]
+        lines.append("| %s | %s |" % (r.robot, " | ".join(
+            experiments.mm(float(v)) if isinstance(v, (int, float)) and not isinstance(v, bool) else "n/a"
+            for v in values)))
+    return lines + [""]
+
+
+def write_report(path, args, walk_flags, robots):
+    """Writes REPORT.md of the runs of every robot (RobotRuns, in --robots order)."""
+    first = robots[0]
+    params = first.base_log.params
+    steps = first.plan.base["steps"]
     lines = ["# naowalk: the paper's §4.3-4.5 in simulation", "",
-             "Written by `%s` (%s). naowalk version `%s`, robot model `%s`."
+             "Written by `%s` (%s). naowalk version `%s`, robot model `%s`, robot profiles %s."
              % (" ".join([PROGRAM] + [shlex.quote(a) for a in sys.argv[1:]]),
-                "quick smoke run, %s steps per walk" % plan.base["steps"] if _is_quick(args)
-                else "%s steps per walk" % plan.base["steps"], params.version, params.urdf), "",
+                "quick smoke run, %s steps per walk" % steps if _is_quick(args) else "%s steps per walk" % steps,
+                params.version, params.urdf, ", ".join(r.robot for r in robots)), "",
              *(["**Quick smoke run**: %s steps per walk, so every walk is its special first and last steps "
                 "(and a few normal ones at most); the verdicts show that the pipeline works, not what the full "
-                "experiments find. Run `tools/reproduce` without `--quick` for those." % plan.base["steps"], ""]
+                "experiments find. Run `tools/reproduce` without `--quick` for those." % steps, ""]
                if _is_quick(args) else []),
-             "Standard walk (naowalk walk's defaults, seed %d%s): %s." % (SEED, walk_flags_text, ", ".join(
-                 "%s %s" % (flag, format_value(plan.base[flag])) for flag, _ in FLAG_FIELDS)), "",
+             *_standard_walk_lines(walk_flags, robots),
              "## How the verdicts are computed", "",
              "Every finding below is checked by the rule in its row, evaluated by the program on the logs and "
-             "summaries of the runs; no verdict is written by hand. Margins are taken over the walking cycles "
+             "summaries of the runs, separately for each robot; no verdict is written by hand. Margins are taken "
+             "over the walking cycles "
              "(from the first cycle of the first step to the last cycle of the last step). A setting is *more "
              "stable* than another when it did not fall and the other did, or when both did the same and the "
              "statistic the rule names is better: a larger mean margin for findings about overall stability; "
@@ -234,53 +375,55 @@ def write_report(path, args, walk_flags, plan, figures, runs_by_figure, plotted,
              "foot AoS), which the paper could not know. — : the rule does not use that margin; n/a: a run it "
              "needs is missing."
              % round(verdicts.SIMILAR_FRACTION * 100), "",
-             "## Findings", "",
-             "| Figure | Paper's finding | Rule | Simulation found | Agree (measured margin) | Agree (ground truth) |",
-             "| --- | --- | --- | --- | --- | --- |"]
-    tally = {True: 0, False: 0, None: 0}
-    for figure in figures:
-        runs = runs_by_figure[figure.number]
-        for claim in figure.claims:
-            result = claim.verdicts(runs)
-            tally[result[experiments.MEASURED] if result[experiments.MEASURED] != "-" else
-                  result[experiments.GROUND_TRUTH]] += 1
-            lines.append("| %s | %s | %s | %s | %s | %s |" % (
-                figure.number, _cell(claim.text), _cell(claim.rule), _cell(claim.found(runs)),
-                _verdict_cell(result[experiments.MEASURED]), _verdict_cell(result[experiments.GROUND_TRUTH])))
-    lines += ["", "Findings agreeing on the margin the paper measured (or on the only applicable margin): "
-              "%d yes, %d no, %d n/a." % (tally[True], tally[False], tally[None]), ""]
+             "## Findings", "", *_findings(robots),
+             *_cop_error_lines(robots)]
 
-    for figure in figures:
-        runs = runs_by_figure[figure.number]
+    for index, figure in enumerate(first.figures):
         lines += ["## Figure %s: %s" % (figure.number, figure.title), ""]
         if figure.note:
             lines += [figure.note, ""]
-        if figure.number == "22" and runs[figure.runs[0][0]].log is not None:
-            lines += [_tracking_line(runs[figure.runs[0][0]]), ""]
-        if plotted.get(figure.number):
-            lines += ["![Figure %s](%s)" % (figure.number, figure.file), ""]
-        else:
-            lines += ["(no plot: none of its runs left a log)", ""]
-        lines += _runs_table(figure, runs, plan) + [""]
+        for r in robots:
+            runs = r.runs_by_figure[figure.number]
+            lines += ["### %s" % r.robot, ""]
+            if figure.number == "22" and runs[figure.runs[0][0]].log is not None:
+                lines += [_tracking_line(runs[figure.runs[0][0]]), ""]
+            if r.plotted.get(figure.number):
+                lines += ["![Figure %s, %s](%s)" % (figure.number, r.robot, r.figures[index].file(r.robot)), ""]
+            else:
+                lines += ["(no plot: none of its runs left a log)", ""]
+            lines += _runs_table(r.figures[index], runs, r.plan) + [""]
 
     lines += ["## Measured vs ground-truth margin (not in the paper)", "",
               "The paper had no ground truth for the CoP (§5). For every run: the error of the measured margin "
               "against the ground-truth margin over the walking cycles.", ""]
-    if plotted.get("gt"):
-        lines += ["![Measured and ground-truth margin of the standard walk](fig_ground_truth.png)", ""]
-    lines += ["| run | changed from the standard walk | outcome | margin RMS error | margin mean error (bias) | "
-              "largest overestimate | CoP RMS error |", "| --- | --- | --- | --- | --- | --- | --- |"]
-    for name, run in all_runs.items():
-        if run.log is None:
-            continue
-        error = run.stats["error"]
-        lines.append("| `%s` | %s | %s | %s | %s | %s | %s |" % (
-            name, _cell(_changed(plan, name)), _cell(experiments.outcome(run)), experiments.mm(error["rms"]),
-            experiments.mm(error["mean"]), experiments.mm(error["max_over"]),
-            experiments.mm(analysis.cop_error_rms(run.log))))
-    lines += ["", "Every run's log, summary and command line are in `runs/<run>/`; `runs.csv` has one row per run.", ""]
+    for r in robots:
+        if r.plotted.get("gt"):
+            lines += ["![Measured and ground-truth margin of the standard walk, %s](%s)"
+                      % (r.robot, r.ground_truth_file), ""]
+    lines += ["| robot | run | changed from the standard walk | outcome | margin RMS error | "
+              "margin mean error (bias) | largest overestimate | CoP RMS error |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in robots:
+        for name, run in r.all_runs.items():
+            if run.log is None:
+                continue
+            error = run.stats["error"]
+            lines.append("| %s | `%s` | %s | %s | %s | %s | %s | %s |" % (
+                r.robot, name, _cell(_changed(r.plan, name)), _cell(experiments.outcome(run)),
+                experiments.mm(error["rms"]), experiments.mm(error["mean"]), experiments.mm(error["max_over"]),
+                experiments.mm(analysis.cop_error_rms(run.log))))
+    lines += ["", "Every run's log, summary and command line are in `runs/<robot>/<run>/`; `runs.csv` has one row "
+              "per run.", ""]
     with open(path, "w") as stream:
         stream.write("\n".join(lines))
+
+
+def _run_all(naowalk, specs, runs_dir, jobs, label, results):
+    """Runs specs (named "<robot>/<run>") into runs_dir; results[robot][run] = RunResult."""
+    if specs:
+        for result in runner.run_walks(naowalk, specs, runs_dir, jobs, label):
+            robot, name = result.spec.name.split("/", 1)
+            results[robot][name] = result
 
 
 def main(argv):
@@ -291,42 +434,50 @@ def main(argv):
     runner.require_walk(naowalk)
     steps = args.steps or (QUICK_STEPS if args.quick else None)
     runs_dir = os.path.join(args.out, "runs")
+    robots = [RobotRuns(robot, robot_walk_flags(robot, walk_flags)) for robot in args.robots]
+    results = {r.robot: {} for r in robots}
     # The walk flags come last: they win over the tool's seed and steps for the standard walk.
-    base_flags = ["--seed", str(SEED)] + (["--steps", str(steps)] if steps else []) + walk_flags
-    baseline = runner.run_walks(naowalk, [runner.RunSpec("baseline", base_flags)], runs_dir, 1, PROGRAM)[0]
-    if not baseline.has_log:
-        raise ToolError("the standard walk did not run (%s): %s" % (baseline.outcome, baseline.error))
-    base_log = logreader.read_log(baseline.log_path)
-    if base_log.params is None:
-        raise ToolError("%s has no NAOWALK_PARAMS message" % baseline.log_path)
-    base = base_settings(base_log.params)
-    figures = [f for f in experiments.figures(base) if f.number in selected_numbers]
-    plan = Plan(base, figures)
+    _run_all(naowalk, [runner.RunSpec("%s/baseline" % r.robot, ["--robot", r.robot, "--seed", str(SEED)]
+                                      + (["--steps", str(steps)] if steps else []) + r.walk_flags) for r in robots],
+             runs_dir, args.jobs, PROGRAM + " (standard walks)", results)
+    for r in robots:
+        baseline = results[r.robot]["baseline"]
+        if not baseline.has_log:
+            raise ToolError("the standard walk of robot %s did not run (%s): %s"
+                            % (r.robot, baseline.outcome, baseline.error))
+        r.base_log = logreader.read_log(baseline.log_path)
+        if r.base_log.params is None:
+            raise ToolError("%s has no NAOWALK_PARAMS message" % baseline.log_path)
+        base = base_settings(r.base_log.params)
+        if base["robot"] != r.robot:
+            raise ToolError("%s was asked for robot %s but ran robot '%s'"
+                            % (baseline.log_path, r.robot, base["robot"]))
+        r.figures = [f for f in experiments.figures(base) if f.number in selected_numbers]
+        r.plan = Plan(base, r.figures)
 
-    results = {"baseline": baseline}
-    for result in runner.run_walks(naowalk, plan.specs(False, walk_flags), runs_dir, args.jobs, PROGRAM):
-        results[result.spec.name] = result
-    timing_specs = plan.specs(True, walk_flags)
-    if timing_specs:
-        for result in runner.run_walks(naowalk, timing_specs, runs_dir, 1, PROGRAM + " (timing, one at a time)"):
-            results[result.spec.name] = result
+    _run_all(naowalk, [spec for r in robots for spec in r.plan.specs(False, r.walk_flags, r.robot)],
+             runs_dir, args.jobs, PROGRAM, results)
+    _run_all(naowalk, [spec for r in robots for spec in r.plan.specs(True, r.walk_flags, r.robot)],
+             runs_dir, 1, PROGRAM + " (timing, one at a time)", results)
 
-    all_runs = {}
-    for name, result in results.items():
-        log = base_log if name == "baseline" else summaries.read_run_log(result)
-        all_runs[name] = experiments.RunData(name, result, log)
-    runs_by_figure = {figure.number: {label: all_runs[plan.labels[(figure.number, label)]] for label, _ in figure.runs}
-                      for figure in figures}
-    plotted = {figure.number: _plot_figure(figure, runs_by_figure[figure.number], os.path.join(args.out, figure.file))
-               for figure in figures}
-    plots.plot_margin(base_log, os.path.join(args.out, "fig_ground_truth.png"))
-    plotted["gt"] = True
+    csv_rows = []
+    for r in robots:
+        for name, result in results[r.robot].items():
+            log = r.base_log if name == "baseline" else summaries.read_run_log(result)
+            r.all_runs[name] = experiments.RunData(name, result, log)
+            csv_rows.append(((r.robot, name), result, log))
+        r.runs_by_figure = {figure.number: {label: r.all_runs[r.plan.labels[(figure.number, label)]]
+                                            for label, _ in figure.runs} for figure in r.figures}
+        r.plotted = {figure.number: _plot_figure(figure, r.runs_by_figure[figure.number],
+                                                 os.path.join(args.out, figure.file(r.robot)), r.robot)
+                     for figure in r.figures}
+        plots.plot_margin(r.base_log, os.path.join(args.out, r.ground_truth_file))
+        r.plotted["gt"] = True
 
-    summaries.write_results_csv(os.path.join(args.out, "runs.csv"), ("run",),
-                                [((name,), all_runs[name].result, all_runs[name].log) for name in all_runs])
+    summaries.write_results_csv(os.path.join(args.out, "runs.csv"), ("robot", "run"), csv_rows)
     report = os.path.join(args.out, "REPORT.md")
-    write_report(report, args, walk_flags, plan, figures, runs_by_figure, plotted, all_runs, base_log)
-    print("%s: %d walks, wrote %s" % (PROGRAM, len(results), report))
+    write_report(report, args, walk_flags, robots)
+    print("%s: %d walks (robots %s), wrote %s" % (PROGRAM, len(csv_rows), ", ".join(args.robots), report))
     return 0
 
 

@@ -8,7 +8,8 @@ from . import analysis, logreader
 # The keys of naowalk walk's summary.json, in the order of the CSV.
 SUMMARY_KEYS = [
     "steps_planned", "steps_completed", "fell", "fall_time_s", "distance_m", "margin_min_m",
-    "margin_mean_m", "margin_gt_min_m", "ik_failures", "ik_iterations_mean", "cycle_us_median",
+    "margin_mean_m", "margin_gt_min_m", "cop_error_mean_m", "cop_error_single_support_mean_m",
+    "cop_error_double_support_mean_m", "ik_failures", "ik_iterations_mean", "cycle_us_median",
     "cycle_us_p99", "tracking_rms_rad", "torso_tracking_rms_m", "swing_tracking_rms_m", "real_time_factor",
 ]
 # Columns computed from the log over the walking cycles (analysis.margin_stats).

@@ -2,6 +2,7 @@
 // The NAO in Bullet: the project's URDF as a floating-base multibody on flat ground,
 // ALMotion-like joint servos, 8 simulated FSRs and the ground truth. Implements naowalk::Robot.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 #include "naowalk/sim/imu_model.hpp"
+#include "naowalk/sim/joint_actuator.hpp"
 #include "naowalk/sim/joint_servo.hpp"
 
 namespace naowalk::sim {
@@ -45,6 +47,9 @@ struct SimOptions {
   ImuOptions imu{};                // the torso IMU's rate, errors and delay (ideal by default)
   // The FSRs under a compliant sole (compliant_sole.hpp); none: the ideal sharing (fsr_model.hpp).
   std::optional<SoleOptions> sole;
+  // The leg joints' drives (joint_actuator.hpp), by LegJoint (the same for both legs); none: the
+  // ideal servos (the PD of servo_full_torque_error and servo_damping_time on the setpoint).
+  std::optional<std::array<ActuatorOptions, kJointsPerLeg>> leg_actuators;
   // Servo PD gains per joint: stiffness K = effort / servo_full_torque_error, so the PD asks for
   // the full effort at that tracking error; damping D = K x servo_damping_time.
   double servo_full_torque_error = 0.005;  // rad

@@ -4,10 +4,12 @@
 // (IMU, compliant sole under the FSRs) from a TOML file the user can read and change
 // (urdf/nao-robot.toml, each figure with its source next to it).
 
+#include <array>
 #include <string>
 
 #include "naowalk/sim/compliant_sole.hpp"
 #include "naowalk/sim/imu_model.hpp"
+#include "naowalk/sim/joint_actuator.hpp"
 #include "naowalk/sim/nao_sim.hpp"
 
 namespace naowalk::sim {
@@ -19,6 +21,7 @@ inline constexpr const char* kNaoRobotFile = "urdf/nao-robot.toml";
 struct RobotProfile {
   ImuOptions imu;
   SoleOptions sole;
+  std::array<ActuatorOptions, kJointsPerLeg> leg_actuators;  // by LegJoint
 };
 
 // Reads a profile file: tables and keys as in urdf/nao-robot.toml, every key required. InputError
