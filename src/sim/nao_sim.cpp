@@ -54,7 +54,7 @@ WorldOptions ToWorldOptions(const SimOptions& o, const model::UrdfModel& model) 
 struct NaoSim::Impl {
   BulletWorld world;
   const model::UrdfModel& model;
-  mutable FsrModel fsr;
+  FsrModel fsr;
   ImuModel imu;
   std::vector<int> servo_of_joint;  // model joint -> index into servos (master's for a mimic)
   std::vector<int> servo_joint;     // servo -> model joint
@@ -68,10 +68,9 @@ struct NaoSim::Impl {
   std::array<int, 2> foot_body_link{};
   std::int64_t steps = 0;
   GroundTruth truth;
-  // Read lazily (a compliant sole's solve is too dear for every physics step): the readings of
-  // step fsr_step.
-  mutable FsrForces fsr_readings = FsrForces::Zero();
-  mutable std::int64_t fsr_step = -1;
+  // Computed at the end of each Advance (a compliant sole's solve is too dear for every physics
+  // step), so reading them costs the controller nothing.
+  FsrForces fsr_readings = FsrForces::Zero();
   MomentumState previous_momentum;
   Vec3 previous_v_W_imu = Vec3::Zero();
 
@@ -82,16 +81,23 @@ struct NaoSim::Impl {
         imu(options.imu, options.dt, options.seed + kImuSeedOffset) {}
 
   void ResetHistory();
+  void UpdateFsrs();
   void UpdateTruth();
 };
 
 void NaoSim::Impl::ResetHistory() {
   previous_momentum = world.Momentum();
   imu.Reset();
-  fsr_step = -1;
   Vec3 omega;
   world.LinkVelocity(imu_link, omega, previous_v_W_imu);
   UpdateTruth();
+  UpdateFsrs();
+}
+
+void NaoSim::Impl::UpdateFsrs() {
+  const GroundTruth& t = truth;
+  fsr_readings = fsr.Read({t.feet[0].normal_force, t.feet[1].normal_force},
+                          {t.feet[0].p_S_cop, t.feet[1].p_S_cop});
 }
 
 void NaoSim::Impl::UpdateTruth() {
@@ -279,6 +285,7 @@ void NaoSim::Advance(double seconds) {
     ++s.steps;
     s.UpdateTruth();
   }
+  s.UpdateFsrs();
 }
 
 double NaoSim::TimeS() const { return static_cast<double>(impl_->steps) * options_.dt; }
@@ -305,16 +312,7 @@ LegAngles NaoSim::MeasuredLegAngles() const {
   return q;
 }
 
-FsrForces NaoSim::ReadFsrs() const {
-  const Impl& s = *impl_;
-  if (s.fsr_step != s.steps) {
-    const GroundTruth& t = s.truth;
-    s.fsr_readings = s.fsr.Read({t.feet[0].normal_force, t.feet[1].normal_force},
-                                {t.feet[0].p_S_cop, t.feet[1].p_S_cop});
-    s.fsr_step = s.steps;
-  }
-  return s.fsr_readings;
-}
+FsrForces NaoSim::ReadFsrs() const { return impl_->fsr_readings; }
 
 ImuReading NaoSim::ReadImu() const { return impl_->imu.Reading(); }
 

@@ -96,7 +96,7 @@ class NaoSim : public Robot {
   double TimeS() const override;
   LegAngles ReferenceLegAngles() const override;
   LegAngles MeasuredLegAngles() const override;
-  FsrForces ReadFsrs() const override;
+  FsrForces ReadFsrs() const override;  // as of the end of the last Advance
   ImuReading ReadImu() const override;
   void SetLegTargets(const LegAngles& targets, double speed_fraction) override;
 
