@@ -249,9 +249,9 @@ void BulletWorld::Impl::BuildMultiBody() {
       constraints.push_back(std::make_unique<ActiveLimitConstraint>(
           body.get(), link, joint.lower, joint.upper, kHardConstraintImpulse));
     }
-    if (joint.mimic_of < 0) {
+    if (joint.mimic_of < 0 || options.compliant_mimic_couplings) {
       std::vector<std::pair<int, double>> coupled;
-      for (size_t k = 0; k < model.joints.size(); ++k) {
+      for (size_t k = 0; k < model.joints.size() && !options.compliant_mimic_couplings; ++k) {
         if (model.joints[k].mimic_of == static_cast<int>(j)) {
           coupled.emplace_back(bullet_link_of_joint[k], model.joints[k].mimic_multiplier);
         }
@@ -264,6 +264,20 @@ void BulletWorld::Impl::BuildMultiBody() {
       constraints.push_back(
           std::make_unique<MimicConstraint>(body.get(), link, master, joint.mimic_multiplier,
                                             joint.mimic_offset, kHardConstraintImpulse));
+    }
+  }
+  for (const JointFriction& f : options.joint_friction) {
+    const int j = model.FindJoint(f.joint);
+    if (j < 0 || !model.joints[static_cast<size_t>(j)].IsMovable()) {
+      throw InputError("joint friction: '" + f.joint + "' is not a movable joint of the model");
+    }
+    RequireFinite("joint coulomb friction", f.coulomb);
+    RequireInput(f.coulomb >= 0.0, "joint coulomb friction", ">= 0 N m", f.coulomb);
+    RequireFinite("joint viscous friction", f.viscous);
+    RequireInput(f.viscous >= 0.0, "joint viscous friction", ">= 0 N m s/rad", f.viscous);
+    if (f.coulomb > 0.0 || f.viscous > 0.0) {
+      constraints.push_back(std::make_unique<JointFrictionConstraint>(
+          body.get(), bullet_link_of_joint[static_cast<size_t>(j)], f.coulomb, f.viscous));
     }
   }
   // A model the fast solver cannot take (a branch of more than 12 joints) gets Bullet's.

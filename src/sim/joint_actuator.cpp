@@ -39,6 +39,8 @@ void Validate(const ActuatorOptions& o) {
     RequireInput(o.motor_stall_torque > 0.0, "actuator motor_stall_torque", "> 0",
                  o.motor_stall_torque);
   }
+  RequireAtLeast("actuator motor_coulomb_friction", o.motor_coulomb_friction, 0.0);
+  RequireAtLeast("actuator motor_viscous_friction", o.motor_viscous_friction, 0.0);
   RequireFinite("actuator gear_efficiency", o.gear_efficiency);
   RequireInput(o.gear_efficiency > 0.0 && o.gear_efficiency <= 1.0, "actuator gear_efficiency",
                "in (0, 1]", o.gear_efficiency);
@@ -52,6 +54,15 @@ double MotorTorqueLimit(const ActuatorOptions& o, double omega, double stiffness
   const double line = o.gear_efficiency * o.gear_ratio * o.motor_stall_torque *
                       (1.0 - o.gear_ratio * std::abs(omega) / o.motor_no_load_speed);
   return std::clamp(line, 0.0, current_limit);
+}
+
+double JointCoulombFriction(const ActuatorOptions& o) {
+  return std::max(o.gear_ratio, 1.0) * o.motor_coulomb_friction;
+}
+
+double JointViscousFriction(const ActuatorOptions& o) {
+  const double ratio = std::max(o.gear_ratio, 1.0);
+  return ratio * ratio * o.motor_viscous_friction;
 }
 
 double DeadBand(double deflection, double backlash) {
@@ -115,6 +126,10 @@ MotorCommand JointActuator::Step(double t, double setpoint, double angle, double
     motor_rate_ = (reference_ - motor_) / dt_;
     motor_ = reference_;
   }
+  return Drive(angle, speed, stiffness);
+}
+
+MotorCommand JointActuator::Drive(double angle, double speed, double stiffness) const {
   MotorCommand command;
   command.stiffness = effort_ / options_.full_torque_error_rad;
   command.damping = command.stiffness * options_.damping_time_s;

@@ -15,6 +15,21 @@ constexpr double kLimitCorrection = 0.2;
 // A limit row exists when the joint is closer to the bound than twice its travel in one step
 // plus this slack, rad.
 constexpr double kLimitSlack = 0.005;
+
+// Softens a row whose impulse lambda must satisfy v' = b - c lambda: (A + c) lambda = b - J v,
+// solved by Gauss-Seidel with mixing c / (A + c).
+void Soften(btMultiBodySolverConstraint& r, double c) {
+  if (!(r.m_jacDiagABInv > 0.0)) return;
+  const double A = 1.0 / r.m_jacDiagABInv;
+  r.m_rhs *= A / (A + c);
+  r.m_rhsPenetration *= A / (A + c);
+  r.m_cfm = c / (A + c);
+  r.m_jacDiagABInv = 1.0 / (A + c);
+}
+
+// rad/s: below this joint speed Coulomb friction is regularised, proportional to the speed.
+constexpr double kStictionSpeed = 0.01;
+
 }  // namespace
 
 JointSpaceConstraint::JointSpaceConstraint(btMultiBody* body, int link, int rows)
@@ -125,15 +140,7 @@ void ServoMotorConstraint::createConstraintRows(btMultiBodyConstraintArray& rows
   const double b = s * (stiffness_ * error + damping_ * setpoint_velocity_) / gain;
   const double c = s / (dt * gain);
   const double max_impulse = max_torque_ * dt;
-  btMultiBodySolverConstraint& r = AddRow(rows, data, info, 0, b, -max_impulse, max_impulse);
-  // Soften the row: (A + c) lambda = b - J v, solved by Gauss-Seidel with mixing c / (A + c).
-  if (r.m_jacDiagABInv > 0.0) {
-    const double A = 1.0 / r.m_jacDiagABInv;
-    r.m_rhs *= A / (A + c);
-    r.m_rhsPenetration *= A / (A + c);
-    r.m_cfm = c / (A + c);
-    r.m_jacDiagABInv = 1.0 / (A + c);
-  }
+  Soften(AddRow(rows, data, info, 0, b, -max_impulse, max_impulse), c);
 }
 
 ActiveLimitConstraint::ActiveLimitConstraint(btMultiBody* body, int link, double lower,
@@ -186,6 +193,26 @@ void MimicConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
   const double error =
       m_bodyA->getJointPos(m_linkA) - multiplier_ * m_bodyA->getJointPos(master_link_) - offset_;
   AddRow(rows, data, info, 0, -error / info.m_timeStep, -m_maxAppliedImpulse, m_maxAppliedImpulse);
+}
+
+JointFrictionConstraint::JointFrictionConstraint(btMultiBody* body, int link, double coulomb,
+                                                 double viscous)
+    : JointSpaceConstraint(body, link, 2), coulomb_(coulomb), viscous_(viscous) {}
+
+void JointFrictionConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
+                                                   btMultiBodyJacobianData& data,
+                                                   const btContactSolverInfo& info) {
+  if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+  const double dt = info.m_timeStep;
+  for (int row = 0; row < 2; ++row) jacobianA(row)[DofColumn(m_linkA)] = 1.0;
+  // Coulomb: a damper of coulomb / kStictionSpeed, saturated at the Coulomb torque (a hard stop
+  // row chatters against the contacts at small steps).
+  if (coulomb_ > 0.0) {
+    Soften(AddRow(rows, data, info, 0, 0.0, -coulomb_ * dt, coulomb_ * dt),
+           kStictionSpeed / (coulomb_ * dt));
+  }
+  // The damper's impulse lambda = -viscous dt v', so v' = -lambda / (viscous dt).
+  if (viscous_ > 0.0) Soften(AddRow(rows, data, info, 1, 0.0, -1e10, 1e10), 1.0 / (viscous_ * dt));
 }
 
 }  // namespace naowalk::sim

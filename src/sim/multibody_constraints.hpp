@@ -7,6 +7,7 @@
 //  - ServoMotorConstraint: the torque-limited tracking of a joint servo's setpoint.
 //  - ActiveLimitConstraint: a revolute joint's position limits, as rows only near a limit.
 //  - MimicConstraint: q_mimic = multiplier * q_master + offset as one exact row (a hard coupling).
+//  - JointFrictionConstraint: Coulomb and viscous friction on one joint.
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
@@ -105,6 +106,21 @@ class MimicConstraint : public JointSpaceConstraint {
   int master_link_;
   double multiplier_;
   double offset_;
+};
+
+// Friction in one revolute joint's drivetrain, integrated implicitly: a row for the Coulomb
+// torque (at most the Coulomb figure; proportional to the speed below 0.01 rad/s, where a real
+// gear train creeps) and a soft row for the viscous torque -viscous * v' (v' the joint's rate at
+// the end of the step). A zero figure gives no row.
+class JointFrictionConstraint : public JointSpaceConstraint {
+ public:
+  JointFrictionConstraint(btMultiBody* body, int link, double coulomb, double viscous);
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override;
+
+ private:
+  double coulomb_;  // N m
+  double viscous_;  // N m s/rad
 };
 
 }  // namespace naowalk::sim

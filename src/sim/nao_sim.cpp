@@ -39,6 +39,16 @@ WorldOptions ToWorldOptions(const SimOptions& o, const model::UrdfModel& model) 
   w.reference_solver = o.reference_solver;
   w.friction = o.friction;
   w.gravity = o.gravity;
+  if (o.leg_actuators) {
+    // The NAO's drives: HipYawPitch's one motor reaches each leg through its own compliant branch,
+    // and every leg joint has its motor's friction.
+    w.compliant_mimic_couplings = true;
+    for (int i = 0; i < kLegJointCount; ++i) {
+      const ActuatorOptions& a = (*o.leg_actuators)[static_cast<size_t>(i % kJointsPerLeg)];
+      w.joint_friction.push_back({std::string(kLegJointNames[static_cast<size_t>(i)]),
+                                  JointCoulombFriction(a), JointViscousFriction(a)});
+    }
+  }
   if (o.self_collision) {
     // The legs, each from the link below its HipYawPitch joint.
     for (const std::string_view hip : {kLegJointNames[0], kLegJointNames[kLegJointCount / 2]}) {
@@ -60,6 +70,8 @@ struct NaoSim::Impl {
   std::vector<int> servo_joint;     // servo -> model joint
   std::vector<JointServo> servos;
   std::vector<std::optional<JointActuator>> actuators;  // by servo: the leg drives, if any
+  // (mimic joint, its master's servo) of the couplings driven as a second branch of an actuator.
+  std::vector<std::pair<int, int>> actuated_mimics;
   LegAngles encoders = LegAngles::Zero();       // leg angles the boards read last (with actuators)
   std::array<int, kLegJointCount> leg_joint{};  // LegAngles index -> model joint
   int torso_link = 0;
@@ -197,6 +209,9 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
     throw InputError("URDF " + model.source +
                      ": RHipYawPitch must be a <mimic> of LHipYawPitch (one motor)");
   }
+  if (options.leg_actuators) {
+    s.actuated_mimics.emplace_back(right_hyp, s.servo_of_joint[static_cast<size_t>(left_hyp)]);
+  }
   for (int i = 0; i < kFsrCount; ++i) model.LinkIndex(kFsrNames[static_cast<size_t>(i)]);
   s.imu_link = model.LinkIndex("imu");
   s.sole_link = {model.LinkIndex("l_sole"), model.LinkIndex("r_sole")};
@@ -274,12 +289,22 @@ void NaoSim::Advance(double seconds) {
       s.world.SetJointMotor(joint, servo.Setpoint(), servo.SetpointVelocity(), stiffness,
                             stiffness * options_.servo_damping_time, servo.MaxTorque());
     }
-    // The boards read their encoders when they update.
+    for (const auto& [joint, servo] : s.actuated_mimics) {
+      const MotorCommand c = s.actuators[static_cast<size_t>(servo)]->Drive(
+          s.world.JointPosition(joint), s.world.JointVelocity(joint),
+          s.servos[static_cast<size_t>(servo)].Stiffness());
+      s.world.SetJointMotor(joint, c.position, c.velocity, c.stiffness, c.damping, c.max_torque);
+    }
+    // The boards read their encoders when they update; a coupled pair has one sensor, on the
+    // master's joint (the NAO reports one HipYawPitch angle for both legs).
     for (int i = 0; i < kLegJointCount; ++i) {
       const int joint = s.leg_joint[static_cast<size_t>(i)];
       const auto& actuator =
           s.actuators[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(joint)])];
-      if (actuator && actuator->BoardUpdated()) s.encoders[i] = s.world.JointPosition(joint);
+      const int master = s.model.joints[static_cast<size_t>(joint)].mimic_of;
+      if (actuator && actuator->BoardUpdated()) {
+        s.encoders[i] = s.world.JointPosition(master >= 0 ? master : joint);
+      }
     }
     s.world.Step();
     ++s.steps;

@@ -139,6 +139,8 @@ RobotProfile LoadRobotProfile(const std::string& path) {
   shared.gear_efficiency = common.Number("gear_efficiency", 0.05, 1.0);
   shared.motor_no_load_speed = common.Number("motor_no_load_speed", 1.0, 1e4);
   shared.motor_stall_torque = common.Number("motor_stall_torque", 1e-4, 1.0);
+  shared.motor_coulomb_friction = common.Number("motor_coulomb_friction", 0.0, 0.01);
+  shared.motor_viscous_friction = common.Number("motor_viscous_friction", 0.0, 1e-4);
   std::array<ActuatorOptions, kJointsPerLeg> legs;
   for (int j = 0; j < kJointsPerLeg; ++j) {
     // The joint's name without its side: "HipYawPitch" ... "AnkleRoll".

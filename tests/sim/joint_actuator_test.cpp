@@ -115,6 +115,37 @@ TEST_CASE("the spring carries the full effort at the full-torque error", "[sim]"
   CHECK(c.damping == Approx(3.2 / 0.04 * 0.02));
 }
 
+TEST_CASE("a second branch of the motor gets a spring of its own to the same motor side", "[sim]") {
+  ActuatorOptions o;
+  o.backlash_rad = 0.01;
+  JointActuator actuator(o, kDt, 3.0);
+  actuator.Reset(0.0);
+  const MotorCommand first = actuator.Step(0.0, 0.2, 0.05, 0.0, 1.0);
+  // The motor side is at the setpoint (no lag): each branch's rest angle is its own angle plus
+  // its deflection beyond the dead band.
+  CHECK(actuator.MotorAngle() == Approx(0.2));
+  CHECK(first.position == Approx(0.05 + (0.2 - 0.05 - 0.005)));
+  const MotorCommand same = actuator.Drive(0.05, 0.0, 1.0);
+  CHECK(same.position == first.position);
+  CHECK(same.max_torque == first.max_torque);
+  const MotorCommand other = actuator.Drive(0.12, 0.0, 1.0);
+  CHECK(other.position == Approx(0.12 + (0.2 - 0.12 - 0.005)));
+  CHECK(other.stiffness == first.stiffness);
+  CHECK(actuator.Drive(0.197, 0.0, 1.0).max_torque == 0.0);  // within the play: free
+}
+
+TEST_CASE("the motor's friction reaches the joint through the gearbox", "[sim]") {
+  ActuatorOptions o = HipRollMotor();
+  o.motor_coulomb_friction = 2e-4;
+  o.motor_viscous_friction = 2.3e-7;
+  CHECK(JointCoulombFriction(o) == Approx(201.3 * 2e-4));
+  CHECK(JointViscousFriction(o) == Approx(201.3 * 201.3 * 2.3e-7));
+  o.gear_ratio = 0.0;  // no gearbox: the motor's own figures
+  CHECK(JointCoulombFriction(o) == Approx(2e-4));
+  o.motor_viscous_friction = -1.0;
+  CHECK_THROWS_WITH(Validate(o), Catch::Contains("actuator motor_viscous_friction"));
+}
+
 TEST_CASE("bad actuator figures are refused by name", "[sim]") {
   ActuatorOptions o;
   o.gear_efficiency = 1.5;

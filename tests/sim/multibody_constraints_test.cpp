@@ -1,6 +1,6 @@
-// The joint rows (servo PD, limits, mimic coupling) of src/sim/multibody_constraints, exercised
-// through BulletWorld on a small inline model: a heavy block resting on the ground with two
-// arms on pitch joints.
+// The joint rows (servo PD, limits, mimic coupling, friction) of src/sim/multibody_constraints,
+// exercised through BulletWorld on a small inline model: a heavy block resting on the ground with
+// two arms on pitch joints.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -133,6 +133,96 @@ TEST_CASE("mimic: the coupled arm follows multiplier and offset under gravity", 
   }
   CHECK(world.JointPosition(arm) == Approx(0.8).margin(0.02));
   CHECK(worst < 1e-5);
+}
+
+TEST_CASE("mimic: a compliant coupling gives the mimic joint a motor of its own", "[sim]") {
+  const std::string mimic = "<mimic joint=\"pitch\" multiplier=\"1\" offset=\"0\"/>";
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, mimic), ".", "block");
+  WorldOptions options;
+  options.compliant_mimic_couplings = true;
+  BulletWorld world(model, options);
+  const int arm = model.JointIndex("pitch");
+  const int other = model.JointIndex("other_pitch");
+  Rest(world, 0.0, 0.0);
+  // Two springs to one motor side at 0: each branch sags under its own arm's weight alone, and a
+  // weaker branch sags further (a hard coupling would hold the two equal).
+  for (int k = 0; k < 3000; ++k) {
+    world.SetJointMotor(arm, 0.0, 0.0, 200.0, 5.0, 10.0);
+    world.SetJointMotor(other, 0.0, 0.0, 100.0, 5.0, 10.0);
+    world.Step();
+  }
+  CHECK(world.JointPosition(arm) == Approx(0.0098).epsilon(0.02));
+  CHECK(world.JointPosition(other) == Approx(0.0196).epsilon(0.02));
+}
+
+TEST_CASE("friction: Coulomb holds a load below it (creeping) and lets a larger one fall",
+          "[sim]") {
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, ""), ".", "block");
+  const double g = WorldOptions{}.gravity;
+  const double held = GravityTorque(0.0, g);  // 1.96 N m on a level arm
+  for (const double coulomb : {1.2 * held, 0.5 * held}) {
+    WorldOptions options;
+    options.joint_friction = {{"pitch", coulomb, 0.0}};
+    BulletWorld world(model, options);
+    const int arm = model.JointIndex("pitch");
+    const int other = model.JointIndex("other_pitch");
+    Rest(world, 0.0, 0.0);
+    double lowest = -1e9;
+    for (int k = 0; k < 300; ++k) {
+      world.SetJointMotor(arm, 0.0, 0.0, 1.0, 0.0, 0.0);  // no motor torque: friction alone
+      world.SetJointMotor(other, 0.0, 0.0, 200.0, 5.0, 10.0);
+      world.Step();
+      lowest = std::max(lowest, world.JointPosition(arm));  // + is down for this arm
+    }
+    if (coulomb > held) {
+      // Held: it creeps at the regularised speed, load / Coulomb x 0.01 rad/s.
+      CHECK(world.JointVelocity(arm) == Approx(held / coulomb * 0.01).epsilon(0.05));
+    } else {
+      // Falling under gravity less friction, (G cos q - F) / I = 23 rad/s^2 at first.
+      CHECK(lowest > 0.5);
+    }
+  }
+}
+
+TEST_CASE("friction: the viscous row brakes a free arm as -b v", "[sim]") {
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, ""), ".", "block");
+  const double viscous = 0.2;  // N m s/rad
+  WorldOptions options;
+  options.gravity = 0.0;  // the arm spins freely but for the damper
+  options.joint_friction = {{"pitch", 0.0, viscous}};
+  BulletWorld world(model, options);
+  const int arm = model.JointIndex("pitch");
+  const int other = model.JointIndex("other_pitch");
+  Rest(world, 0.0, 0.0);
+  // Spin the arm up with its motor, then release it: v decays as exp(-b t / I) with I the arm's
+  // inertia about the pivot, iyy + m r^2 = 3e-3 + 0.04 kg m^2 (the heavy block barely moves).
+  for (int k = 0; k < 200; ++k) {
+    world.SetJointMotor(arm, 0.0, 2.0, 1e-6, 10.0, 10.0);
+    world.SetJointMotor(other, 0.0, 0.0, 200.0, 5.0, 10.0);
+    world.Step();
+  }
+  const double v0 = world.JointVelocity(arm);
+  REQUIRE(v0 > 1.5);
+  const int steps = 100;
+  for (int k = 0; k < steps; ++k) {
+    world.SetJointMotor(arm, 0.0, 0.0, 1.0, 0.0, 0.0);
+    world.SetJointMotor(other, 0.0, 0.0, 200.0, 5.0, 10.0);
+    world.Step();
+  }
+  const double inertia = 3e-3 + kArmMass * kArmLever * kArmLever;
+  const double t = steps * options.dt;
+  CHECK(world.JointVelocity(arm) == Approx(v0 * std::exp(-viscous * t / inertia)).epsilon(0.03));
+}
+
+TEST_CASE("friction: bad figures and joints are refused by name", "[sim]") {
+  const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, ""), ".", "block");
+  WorldOptions options;
+  options.joint_friction = {{"elbow", 0.1, 0.0}};
+  CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("'elbow' is not a movable joint"));
+  options.joint_friction = {{"pitch", -0.1, 0.0}};
+  CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("joint coulomb friction"));
+  options.joint_friction = {{"pitch", 0.0, std::nan("")}};
+  CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("joint viscous friction"));
 }
 
 }  // namespace

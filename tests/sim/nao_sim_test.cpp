@@ -380,3 +380,38 @@ TEST_CASE("the NAO's knees give under the standing load by load over stiffness, 
 
 }  // namespace
 }  // namespace naowalk::sim
+
+namespace naowalk::sim {
+namespace {
+
+TEST_CASE("the NAO's HipYawPitch motor reaches each leg through a branch of its own", "[sim]") {
+  SimOptions options;
+  ApplyRobotProfile("nao", "", options);
+  NaoSim nao(options);
+  nao.PlaceStanding(model::StandingLegAngles(nao.Model(), kStandingHeight));
+  // Turning the legs against the floor's friction loads the two branches.
+  nao.SetJointTarget("LHipYawPitch", nao.JointSetpoint("LHipYawPitch") - 0.1, 0.5);
+  nao.Advance(1.0);
+  REQUIRE_FALSE(nao.HasFallen());
+  const double left = nao.JointAngle("LHipYawPitch"), right = nao.JointAngle("RHipYawPitch");
+  const double tau_left = nao.JointTorque("LHipYawPitch");
+  const double tau_right = nao.JointTorque("RHipYawPitch");
+  INFO("angles " << left << " " << right << ", torques " << tau_left << " " << tau_right);
+  const ActuatorOptions& hyp = (*options.leg_actuators)[kHipYawPitch];
+  const int j = nao.Model().JointIndex("RHipYawPitch");
+  const double stiffness =
+      nao.Model().joints[static_cast<size_t>(j)].max_effort / hyp.full_torque_error_rad;
+  // Each branch gives by its own torque, from the one motor side at the setpoint.
+  const double setpoint = nao.JointSetpoint("LHipYawPitch");
+  for (const auto& [angle, torque] : {std::pair{left, tau_left}, std::pair{right, tau_right}}) {
+    CHECK(setpoint - angle ==
+          Approx(torque / stiffness + std::copysign(0.5 * hyp.backlash_rad, torque)).margin(2e-4));
+  }
+  CHECK(std::abs(left - right) > 1e-4);  // a hard coupling holds them to 1e-14 rad
+  // One sensor for the pair: both legs read the left joint's angle.
+  const LegAngles measured = nao.MeasuredLegAngles();
+  CHECK(measured[kHipYawPitch] == measured[kJointsPerLeg + kHipYawPitch]);
+}
+
+}  // namespace
+}  // namespace naowalk::sim

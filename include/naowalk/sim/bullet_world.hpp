@@ -7,7 +7,8 @@
 // shapes: box, cylinder, sphere, and meshes as assimp-loaded convex hulls; the robot collides with
 // the ground and, between the limbs named in self_collision_links, with itself. Revolute limits
 // are joint-limit constraint rows; a mimic joint is held to its master by an exact coupling row
-// (a hard coupling: one motor drives both); independent joints have a torque-limited motor each.
+// (a hard coupling: one motor drives both) unless its coupling is compliant; independent joints
+// have a torque-limited motor each.
 
 #include <memory>
 #include <span>
@@ -17,6 +18,13 @@
 #include "naowalk/model/urdf_model.hpp"
 
 namespace naowalk::sim {
+
+// Coulomb and viscous friction in one joint's drivetrain.
+struct JointFriction {
+  std::string joint;     // URDF joint name
+  double coulomb = 0.0;  // N m, >= 0
+  double viscous = 0.0;  // N m s/rad, >= 0
+};
 
 // The physical world around the robot.
 struct WorldOptions {
@@ -43,6 +51,11 @@ struct WorldOptions {
   // the rest of the robot. Empty: no self-collision. A step with such a contact is solved by
   // Bullet's own solver.
   std::vector<std::string> self_collision_links;
+  // false: a mimic joint is held to its master by an exact row. true: the coupling is compliant,
+  // a mimic joint has a motor of its own, and the caller drives it as a second branch of the
+  // master's motor (a spring of its own to the same motor side).
+  bool compliant_mimic_couplings = false;
+  std::vector<JointFriction> joint_friction;  // movable joints, each at most once
 };
 
 // One contact point between a robot link and the ground after a step.

@@ -8,8 +8,11 @@
 //  - a spring and damper (the drivetrain and the board's position loop: full torque at a given
 //    error) carries the link after it, through a backlash dead band;
 //  - the motor limits the torque: its current limit scales with stiffness, and its torque-speed
-//    line through the gearbox (ratio, efficiency) lowers it as the joint speeds up.
-// The simulation applies the result with BulletWorld::SetJointMotor.
+//    line through the gearbox (ratio, efficiency) lowers it as the joint speeds up;
+//  - the motor's own Coulomb and viscous friction, seen at the joint through the gearbox.
+// The simulation applies the result with BulletWorld::SetJointMotor, and the friction with
+// WorldOptions::joint_friction. One motor can drive two joints through a compliant coupling
+// (the NAO's HipYawPitch pair): Drive gives each further joint its own spring to the motor side.
 
 #include <vector>
 
@@ -29,6 +32,8 @@ struct ActuatorOptions {
   double motor_no_load_speed = 0.0;      // rad/s at the motor
   double motor_stall_torque = 0.0;       // N m at the motor
   double gear_efficiency = 1.0;          // (0, 1]
+  double motor_coulomb_friction = 0.0;   // N m at the motor, >= 0
+  double motor_viscous_friction = 0.0;   // N m s/rad at the motor, >= 0
 };
 
 // Throws InputError naming the option for a figure out of range.
@@ -49,6 +54,11 @@ struct MotorCommand {
 double MotorTorqueLimit(const ActuatorOptions& options, double omega, double stiffness,
                         double effort);
 
+// The motor's friction at the joint: ratio x Coulomb (N m) and ratio^2 x viscous (N m s/rad),
+// the motor's figures alone without a gearbox (gear_ratio 0).
+double JointCoulombFriction(const ActuatorOptions& options);
+double JointViscousFriction(const ActuatorOptions& options);
+
 // The spring's deflection after the backlash dead band of total width `backlash` (rad): 0 within
 // +-backlash/2, the rest beyond it.
 double DeadBand(double deflection, double backlash);
@@ -63,6 +73,9 @@ class JointActuator {
   // One physics step at time t (s): the setpoint (rad) and the link's angle and speed (rad,
   // rad/s), stiffness in [0, 1]. Returns the motor's command for the step.
   MotorCommand Step(double t, double setpoint, double angle, double speed, double stiffness);
+  // The command for a joint at angle and speed coupled to the same motor side by a spring of its
+  // own, after Step; the motor's torque bound applies to each branch.
+  MotorCommand Drive(double angle, double speed, double stiffness) const;
 
   double MotorAngle() const { return motor_; }  // rad, the motor side after the gearbox
   // Whether the last Step was one of the board's updates (when it also reads its encoders).
