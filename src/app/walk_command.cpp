@@ -67,6 +67,13 @@ void Resolve(WalkFlags& f) {
   RequireFinite("--fsr-range", range);
   RequireInput(range == 0.0 || (range >= 1.0 && range <= 1000.0), "--fsr-range",
                "0 (no saturation) or in [1, 1000] N", range);
+  const sim::FsrTransferOptions& transfer = f.sim.fsr_transfer;
+  RequireFinite("--fsr-nonlinearity", transfer.nonlinearity);
+  RequireInput(transfer.nonlinearity >= 0.0 && transfer.nonlinearity <= 0.25, "--fsr-nonlinearity",
+               "in [0, 0.25]", transfer.nonlinearity);
+  RequireFinite("--fsr-hysteresis", transfer.hysteresis);
+  RequireInput(transfer.hysteresis >= 0.0 && transfer.hysteresis <= 0.5, "--fsr-hysteresis",
+               "in [0, 0.5]", transfer.hysteresis);
   ResolvePhysicsOptions(f.physics, f.sim);
   const double steps_per_cycle = c.cycle_s / f.sim.dt;
   RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
@@ -138,6 +145,14 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--fsr-range", f->sim.fsr_range_max,
                   "Each FSR saturates at this reading, the sensor's working range [N]; 0: never")
+      ->capture_default_str();
+  cmd->add_option("--fsr-nonlinearity", f->sim.fsr_transfer.nonlinearity,
+                  "FSR reading's bow above the straight line, at most this share of the 25 N full "
+                  "scale (at half scale), in [0, 0.25]")
+      ->capture_default_str();
+  cmd->add_option("--fsr-hysteresis", f->sim.fsr_transfer.hysteresis,
+                  "FSR reading's play, this share of the reading between loading and unloading, in "
+                  "[0, 0.5]")
       ->capture_default_str();
   AddPhysicsOptions(*cmd, f->sim, f->physics);
   cmd->add_option("--seed", f->seed, "Seed of every random generator")->capture_default_str();

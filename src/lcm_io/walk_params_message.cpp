@@ -28,6 +28,8 @@ void FillParams(const lipm::WalkParams& walk, const control::ControllerOptions& 
   msg.fsr_filter = controller.stability.filter_off_ground;
   msg.fsr_noise = sim.fsr_noise.sigma;
   msg.fsr_range = sim.fsr_range_max;
+  msg.fsr_nonlinearity = sim.fsr_transfer.nonlinearity;
+  msg.fsr_hysteresis = sim.fsr_transfer.hysteresis;
   msg.encoders = sim.quantise_encoders ? "quantised" : "exact";
   msg.seed = static_cast<std::int64_t>(sim.seed);
   msg.solver = sim::SolverName(sim);

@@ -58,8 +58,8 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
 }
 
 FsrModel::FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed,
-                   const std::optional<SoleOptions>& sole)
-    : noise_(noise), range_max_(range_max), rng_(seed) {
+                   const std::optional<SoleOptions>& sole, const FsrTransferOptions& transfer)
+    : noise_(noise), range_max_(range_max), rng_(seed), transfer_(transfer) {
   if (sole) {
     soles_.emplace(std::array<CompliantSole, 2>{CompliantSole(Foot::kLeft, *sole),
                                                 CompliantSole(Foot::kRight, *sole)});
@@ -90,6 +90,7 @@ FsrForces FsrModel::Read(const std::array<double, 2>& normal_force,
       out[FsrOffset(foot) + k] = force * weights[static_cast<size_t>(k)];
     }
   }
+  out = transfer_.Read(out);
   if (noise_.bias_max > 0.0 || noise_.sigma > 0.0) {
     std::normal_distribution<double> gauss(0.0, 1.0);
     for (int i = 0; i < kFsrCount; ++i) {

@@ -89,7 +89,8 @@ struct NaoSim::Impl {
   Impl(const model::UrdfModel& loaded, const SimOptions& options)
       : world(loaded, ToWorldOptions(options, loaded)),
         model(world.Model()),
-        fsr(options.fsr_noise, options.fsr_range_max, options.seed, options.sole),
+        fsr(options.fsr_noise, options.fsr_range_max, options.seed, options.sole,
+            options.fsr_transfer),
         imu(options.imu, options.dt, options.seed + kImuSeedOffset) {}
 
   void ResetHistory();

@@ -361,6 +361,35 @@ TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[
   CHECK(LargestFsrReading(walk.stability) == 25.0);
 }
 
+TEST_CASE("--fsr-nonlinearity and --fsr-hysteresis change the readings and are logged", "[walk]") {
+  const auto readings = [](const std::string& name, const std::string& flags) {
+    TempDir dir("walk-fsr-transfer-" + name);
+    const Run run = Naowalk(dir, WalkArgs(dir, "--steps 2 --timing off " + flags));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    return DecodeWalk(dir);
+  };
+  const DecodedWalk plain = readings("plain", "");
+  const DecodedWalk bowed = readings("bowed", "--fsr-nonlinearity 0.05 --fsr-hysteresis 0.1");
+  REQUIRE(bowed.params.size() == 1);
+  CHECK(plain.params[0].fsr_nonlinearity == 0.0);
+  CHECK(bowed.params[0].fsr_nonlinearity == 0.05);
+  CHECK(bowed.params[0].fsr_hysteresis == 0.1);
+  // Open loop, the readings do not steer the walk: the same forces, read through the transfer.
+  REQUIRE(plain.stability.size() == bowed.stability.size());
+  int differing = 0;
+  for (size_t i = 0; i < plain.stability.size(); ++i) {
+    for (int k = 0; k < 8; ++k) {
+      differing += plain.stability[i].fsr[k] != bowed.stability[i].fsr[k] ? 1 : 0;
+    }
+  }
+  CHECK(differing > static_cast<int>(plain.stability.size()));
+  REQUIRE(plain.truth.size() == bowed.truth.size());
+  for (size_t i = 0; i < plain.truth.size(); ++i) {
+    CHECK(plain.truth[i].foot_force[0] == bowed.truth[i].foot_force[0]);
+  }
+}
+
 TEST_CASE(
     "Physics flags reach the simulation and the log: --solver, --solver-iterations, --friction",
     "[walk]") {
@@ -523,6 +552,8 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--urdf /nonexistent/nao.urdf", "/nonexistent/nao.urdf"},
       {"--speed-fraction 2", "speed_fraction must be in (0, 1]"},
       {"--fsr-range -1", "--fsr-range must be 0 (no saturation) or in [1, 1000] N"},
+      {"--fsr-nonlinearity 0.3", "--fsr-nonlinearity must be in [0, 0.25]"},
+      {"--fsr-hysteresis nan", "--fsr-hysteresis must be"},
       {"--angles sideways", "--angles must be reference or sensor"},
       {"--solver ode", "--solver must be naowalk or bullet, got 'ode'"},
       {"--solver-iterations 0", "--solver-iterations must be in [1, 1000]"},

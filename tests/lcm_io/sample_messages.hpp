@@ -53,6 +53,8 @@ inline walk_params_t SampleParams(std::mt19937_64& rng, std::int64_t utime) {
   msg.fsr_filter = 0;
   msg.fsr_noise = Uniform(rng, 0.0, 0.5);
   msg.fsr_range = Uniform(rng, 1.0, 50.0);
+  msg.fsr_nonlinearity = Uniform(rng, 0.0, 0.25);
+  msg.fsr_hysteresis = Uniform(rng, 0.0, 0.5);
   msg.encoders = rng() % 2 ? "exact" : "quantised";
   msg.seed = static_cast<std::int64_t>(rng() >> 1);
   msg.solver = rng() % 2 ? "naowalk" : "bullet";

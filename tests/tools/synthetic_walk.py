@@ -90,6 +90,7 @@ def write(path, seed=3):
     params.ik_joint_limits, params.speed_fraction, params.measure = True, 0.5, True
     params.z_eps, params.angles_source, params.fsr_filter = Z_EPS, "reference", True
     params.fsr_noise, params.fsr_range, params.seed = 0.0, 0.0, seed
+    params.fsr_nonlinearity, params.fsr_hysteresis = 0.0, 0.0
     params.encoders = "exact"
     params.solver, params.solver_iterations, params.friction = "naowalk", 20, 0.9
     params.self_collision = True

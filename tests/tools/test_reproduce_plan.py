@@ -10,7 +10,7 @@ from naowalk_tools.errors import ToolError
 
 BASE = {"sx": 0.035, "sy": 0.05, "ts": 1.5, "td": 0.75, "zc": 0.30, "zm": 0.05, "y-off": 0.016, "steps": 8,
         "ik": "lm", "speed-fraction": 0.5, "measure": True, "z-eps": 0.01, "angles": "reference",
-        "fsr-filter": True, "fsr-noise": 0.0, "fsr-range": 0.0, "encoders": "exact", "robot": "nao", "dt": 0.001,
+        "fsr-filter": True, "fsr-noise": 0.0, "fsr-range": 0.0, "fsr-nonlinearity": 0.0, "fsr-hysteresis": 0.0, "encoders": "exact", "robot": "nao", "dt": 0.001,
         "solver": "naowalk", "solver-iterations": 20, "friction": 0.9,
         "self-collision": True, "seed": 1}
 

@@ -7,6 +7,7 @@
 //    the quadrilateral in the bilinear parameters;
 //  - compliant sole (SoleOptions): each pad reads the pressure over its own area of a compliant
 //    layer carrying the foot's force (compliant_sole.hpp), so load beyond the pads goes unseen.
+// The pads' forces then pass the sensor's transfer (nonlinearity, hysteresis: fsr_transfer.hpp).
 // Readings can saturate at a working range (the NAO's is 0-25 N).
 // A seeded bias-and-noise model (off by default) reproduces the paper's observation (§4.3) that
 // sensors in the air read a small non-zero force.
@@ -18,6 +19,7 @@
 
 #include "naowalk/common/nao_layout.hpp"
 #include "naowalk/sim/compliant_sole.hpp"
+#include "naowalk/sim/fsr_transfer.hpp"
 
 namespace naowalk::sim {
 
@@ -41,10 +43,11 @@ Vec3 FsrCentreOfPressure(const FsrForces& f, const std::array<Iso3, 2>& X_W_sole
 class FsrModel {
  public:
   // range_max: the largest reading, N (0: no saturation); sole: the compliant sole, or none for
-  // the ideal sharing. Throws InputError for negative noise figures, a negative range or bad sole
-  // options. Draws the biases from seed.
+  // the ideal sharing. Throws InputError for negative noise figures, a negative range, bad sole
+  // options or a bad transfer. Draws the biases from seed.
   FsrModel(const FsrNoise& noise, double range_max, std::uint64_t seed,
-           const std::optional<SoleOptions>& sole = std::nullopt);
+           const std::optional<SoleOptions>& sole = std::nullopt,
+           const FsrTransferOptions& transfer = {});
 
   // Readings for these contact forces (advances the noise generator when noise is on).
   FsrForces Read(const std::array<double, 2>& normal_force, const std::array<Vec2, 2>& p_S_cop);
@@ -58,6 +61,7 @@ class FsrModel {
   std::mt19937_64 rng_;
   FsrForces bias_ = FsrForces::Zero();
   std::optional<std::array<CompliantSole, 2>> soles_;  // by Foot
+  FsrTransfer transfer_;
 };
 
 }  // namespace naowalk::sim

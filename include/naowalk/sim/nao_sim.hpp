@@ -16,6 +16,7 @@
 #include "naowalk/sim/bullet_world.hpp"
 #include "naowalk/sim/compliant_sole.hpp"
 #include "naowalk/sim/fsr_model.hpp"
+#include "naowalk/sim/fsr_transfer.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 #include "naowalk/sim/imu_model.hpp"
 #include "naowalk/sim/joint_actuator.hpp"
@@ -43,8 +44,9 @@ struct SimOptions {
   // Each FSR reads at most this force, N; 0 (the default): no saturation, each foot's readings
   // sum to its normal force. The NAO's sensors work over 0-25 N (urdf/README.md).
   double fsr_range_max = 0.0;
-  bool quantise_encoders = false;  // measured angles on the encoders' 0.1 degree grid
-  ImuOptions imu{};                // the torso IMU's rate, errors and delay (ideal by default)
+  FsrTransferOptions fsr_transfer{};  // the sensors' nonlinearity and hysteresis (off by default)
+  bool quantise_encoders = false;     // measured angles on the encoders' 0.1 degree grid
+  ImuOptions imu{};                   // the torso IMU's rate, errors and delay (ideal by default)
   // The FSRs under a compliant sole (compliant_sole.hpp); none: the ideal sharing (fsr_model.hpp).
   std::optional<SoleOptions> sole;
   // The leg joints' drives (joint_actuator.hpp), by LegJoint (the same for both legs); none: the
