@@ -111,10 +111,12 @@ def describe_margins(runs, labels, name):
 class Claim:
     """One finding of the paper with the rule that checks it. evaluate(runs, source) gives the
     verdict for a margin source; sources lists the sources it applies to (None: the rule does not
-    use the margin, one verdict for both columns); found(runs) describes the numbers."""
+    use the margin, one verdict for both columns); found(runs) describes the numbers. labels: the
+    runs it compares; statistic: the STATISTICS key it ranks by, if any (causes.py uses both)."""
 
-    def __init__(self, text, rule, evaluate, found, sources=(MEASURED, GROUND_TRUTH)):
+    def __init__(self, text, rule, evaluate, found, sources=(MEASURED, GROUND_TRUTH), labels=(), statistic=None):
         self.text, self.rule, self.evaluate, self.found, self.sources = text, rule, evaluate, found, sources
+        self.labels, self.statistic = tuple(labels), statistic
 
     def verdicts(self, runs):
         """{MEASURED: verdict or "-", GROUND_TRUTH: verdict or "-"} ("-": not applicable)."""
@@ -141,21 +143,21 @@ def least_claim(text, label, labels, name):
     return Claim(text, "%s is the least stable of %s by %s" % (label, ", ".join(labels), _ranking(name)),
                  lambda runs, source: verdicts.is_least_stable(_scores(runs, labels, source, name), label,
                                                                TOLERANCE[name]),
-                 lambda runs: describe_margins(runs, labels, name))
+                 lambda runs: describe_margins(runs, labels, name), labels=labels, statistic=name)
 
 
 def most_claim(text, label, labels, name):
     return Claim(text, "%s is the most stable of %s by %s" % (label, ", ".join(labels), _ranking(name)),
                  lambda runs, source: verdicts.is_most_stable(_scores(runs, labels, source, name), label,
                                                               TOLERANCE[name]),
-                 lambda runs: describe_margins(runs, labels, name))
+                 lambda runs: describe_margins(runs, labels, name), labels=labels, statistic=name)
 
 
 def ordered_claim(text, labels, name):
     return Claim(text, "stability decreases along %s by %s" % (" > ".join(labels), _ranking(name)),
                  lambda runs, source: verdicts.is_ordered(_scores(runs, labels, source, name), labels,
                                                           TOLERANCE[name]),
-                 lambda runs: describe_margins(runs, labels, name))
+                 lambda runs: describe_margins(runs, labels, name), labels=labels, statistic=name)
 
 
 def _similar(runs, labels, source):
@@ -169,7 +171,7 @@ def similar_claim(text, labels):
     return Claim(text, "none of %s fell and the spread of their mean margins is <= %d %% of their average"
                  % (", ".join(labels), round(verdicts.SIMILAR_FRACTION * 100)),
                  lambda runs, source: _similar(runs, labels, source),
-                 lambda runs: describe_margins(runs, labels, "mean"))
+                 lambda runs: describe_margins(runs, labels, "mean"), labels=labels, statistic="mean")
 
 
 def _fall_verdict(runs, labels, want_fall):
@@ -182,7 +184,7 @@ def falls_claim(text, labels, want_fall):
     return Claim(text, "%s %s" % (", ".join(labels), "fell" if want_fall else "did not fall"),
                  lambda runs, source: _fall_verdict(runs, labels, want_fall),
                  lambda runs: "; ".join("%s: %s" % (label, outcome(runs.get(label))) for label in labels),
-                 sources=None)
+                 sources=None, labels=labels)
 
 
 def _rejected(runs, label):
@@ -252,7 +254,7 @@ def _spike_claim(text, spiky, calm):
                              % (label, mm(run.stat(MEASURED, "max")), mm(run.stats["error"]["max_over"])))
         return "; ".join(parts)
     return Claim(text, "measured: max margin of %s > that of %s; ground truth: its largest overestimate "
-                 "(measured - true margin) is larger too" % (spiky, calm), evaluate, found)
+                 "(measured - true margin) is larger too" % (spiky, calm), evaluate, found, labels=(spiky, calm))
 
 
 def _no_difference_claim(text, a, b, fraction=0.1):
@@ -269,7 +271,7 @@ def _no_difference_claim(text, a, b, fraction=0.1):
                 "%s %s, %s %s" % (mm(_rms_difference(runs[a], runs[b])), mm(runs[a].stat(MEASURED, "mean")),
                                   a, mm(runs[a].stats["error"]["rms"]), b, mm(runs[b].stats["error"]["rms"])))
     return Claim(text, "RMS difference of the two measured margins < %d %% of the mean margin of %s"
-                 % (round(fraction * 100), a), evaluate, found, sources=(MEASURED,))
+                 % (round(fraction * 100), a), evaluate, found, sources=(MEASURED,), labels=(a, b))
 
 
 # --- Figures 20-21: controller time (§4.5) ---
@@ -360,7 +362,7 @@ def _tracking_order_claim(text, label):
         return "RMS(commanded - measured) over the walk: " + ", ".join(
             "%s %s" % (joint, _deg(run.tracking.get(joint, float("nan")))) for joint in joints)
     return Claim(text, "RMS tracking error: moving-foot AnklePitch > HipYawPitch > LHipRoll", evaluate, found,
-                 sources=None)
+                 sources=None, labels=(label,))
 
 
 def _mean_tracking(run):

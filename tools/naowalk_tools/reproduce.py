@@ -19,14 +19,16 @@ import re
 import shlex
 import sys
 
-from . import analysis, experiments, logreader, plots, runner, summaries, verdicts
+from . import analysis, causes, experiments, logreader, plots, runner, summaries, verdicts
 from .errors import ToolError, run_main
 
 PROGRAM = "tools/reproduce"
 QUICK_STEPS = 2
 SEED = 1
 # naowalk walk's robot profiles, and what each simulates (the report's words).
-ROBOTS = {"nao": "the NAO's sensor models (torso IMU; FSRs as pads in a compliant sole)",
+ROBOTS = {"nao": "the NAO's drives (latency, the identified joint response, drivetrain spring, backlash, friction, "
+                "the motor's limits; one HipYawPitch motor for both legs) and sensors (torso IMU; FSRs as pads in "
+                "a compliant sole)",
           "ideal": "exact sensors"}
 DEFAULT_ROBOTS = "nao,ideal"
 # Walk flags with a value that go only to the robots that use them.
@@ -315,8 +317,7 @@ def _findings(robots):
                 runs = r.runs_by_figure[figure.number]
                 own = r.figures[index].claims[number]
                 result = own.verdicts(runs)
-                tally[r.robot][result[experiments.MEASURED] if result[experiments.MEASURED] != "-" else
-                               result[experiments.GROUND_TRUTH]] += 1
+                tally[r.robot][_decisive(result)] += 1
                 found.append(_cell(own.found(runs)))
                 verdict_cells += [_verdict_cell(result[experiments.MEASURED]),
                                   _verdict_cell(result[experiments.GROUND_TRUTH])]
@@ -327,6 +328,34 @@ def _findings(robots):
     lines += ["- %s: %d yes, %d no, %d n/a." % (r.robot, tally[r.robot][True], tally[r.robot][False],
                                                  tally[r.robot][None]) for r in robots]
     return lines + [""]
+
+
+def _decisive(verdict):
+    """The verdict the counts use: the measured margin's, or the only applicable one."""
+    return verdict[experiments.MEASURED] if verdict[experiments.MEASURED] != "-" else verdict[experiments.GROUND_TRUTH]
+
+
+def _cause_lines(robots):
+    """Why the simulation disagrees: every finding with a decisive no, per robot, with its cause
+    (causes.py)."""
+    lines = ["## Why the simulation disagrees", "",
+             "Each finding a robot disagrees with, with what the runs show and the robot model's mechanism behind "
+             "it (for the nao profile; the ideal robot is the reference without the NAO's drives and sensors).",
+             ""]
+    for r in robots:
+        lines += ["### %s" % r.robot, ""]
+        listed = 0
+        for figure in r.figures:
+            runs = r.runs_by_figure[figure.number]
+            for claim in figure.claims:
+                verdict = claim.verdicts(runs)
+                if _decisive(verdict) is not False:
+                    continue
+                listed += 1
+                lines.append("- **Figure %s**, *%s*: %s" % (figure.number, claim.text,
+                                                           causes.explain(claim, runs, verdict, r.robot)))
+        lines += ["(none)" if not listed else "", ""]
+    return lines
 
 
 def _cop_error_lines(robots):
@@ -377,6 +406,7 @@ def write_report(path, args, walk_flags, robots):
              "needs is missing."
              % round(verdicts.SIMILAR_FRACTION * 100), "",
              "## Findings", "", *_findings(robots),
+             *_cause_lines(robots),
              *_cop_error_lines(robots)]
 
     for index, figure in enumerate(first.figures):

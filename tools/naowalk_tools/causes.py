@@ -1,0 +1,128 @@
+"""Why the simulation disagrees with a finding of the paper: for every finding whose verdict is no,
+the report gives the numbers that show where the disagreement lies (computed from the runs) and
+the mechanism of the robot model behind it (MECHANISMS, written from those numbers on the nao
+profile and checked against every full run; a renamed finding without one fails the tests).
+
+The numbers per run: the FSR CoP's error against the contact CoP in double and single support
+(summary.json), the share of walking cycles whose true CoP is within 1 mm of the true support
+area's edge, and the lowest true margin."""
+import math
+
+from . import experiments
+
+MEASURED, GROUND_TRUTH = experiments.MEASURED, experiments.GROUND_TRUTH
+
+# The feet on their rims in double support: what makes the measured margin depend on a setting
+# more than the true margin does.
+RIM = ("In double support the nao model's feet often rest on a rim: the leg drives' compliance and lag (their "
+       "spring, backlash and response; each alone is enough) leave the two legs' actual angles slightly "
+       "inconsistent with two flat feet, so the rigid feet tilt by a tenth of a degree and touch the ground "
+       "along their outer rims, outside the pads, which then read nothing. (With the ideal robot's stiff servos "
+       "and no lag the same pads see flat feet, an FSR CoP error of about 5 mm in double support.) Whether the "
+       "feet rest flat or on the rim changes from setting to setting, and with it the FSR CoP error in double "
+       "support (about 5 mm flat, about 100 mm on the rim, where the FSR CoP is on the other foot), so the "
+       "measured margin differs between the settings by more than the true one.")
+
+# The support foot on its outer rim at each support exchange: a statistic of the lowest margins
+# is 0 in every setting.
+FLOOR = ("At the support exchanges the nao model's support foot rolls onto its outer rim while the torso's "
+         "sideways motion turns (the drives lag the commands by tens of milliseconds and give under the "
+         "load), and the true CoP sits on the rim. Every setting has such cycles, so the rule's statistic is "
+         "0, measured and true, in all of them and cannot rank them. The robot comes back from the rim in "
+         "every setting: it does not fall.")
+
+MECHANISMS = {
+    "1 mm gives an implausibly large margin spike":
+        "With reference angles (the paper's choice and the standard walk's) the moving foot's sensor heights "
+        "come from the plan, on the real NAO as here, so the two thresholds differ only in the cycles where "
+        "the planned moving foot is between 1 mm and 1 cm up, at lift-off and touch-down. The largest margin "
+        "of both runs falls outside those cycles (the two maxima are equal), so the smaller threshold adds no "
+        "spike. On the real NAO the spike needs such a cycle with load on the foot's sensors, which the "
+        "simulated walk does not produce.",
+    "No obvious difference between reference and sensor angles":
+        "Sensor angles place the moving foot's sensors by forward kinematics of the measured angles. The nao "
+        "model's drives lag the commands and give under load (the tracking errors of Figure 22), which moves "
+        "those sensors by millimetres against the reference placement, and the z_eps test and the AoS edge "
+        "change with them; the exact servos of the ideal robot keep the two placements together.",
+    "Without double support (td/ts 0) the walk is the least stable (the NAO usually fell at the start of the "
+    "final step)": FLOOR + " The real NAO's falls at the start of the final step are not reproduced; what "
+    "tipped it is not in the model.",
+    "With a double-support phase the walk is stable and hardly depends on its length": RIM,
+    "9 s per step is the least stable (unstable at the start of the last step)":
+        "At 9 to 15 s per step the walk is quasi-static: the LIPM's time constant sqrt(zc / g) is 0.17 s, so "
+        "the CoP follows the same path at each of these step times, and no part of the robot model depends "
+        "on the step time at these speeds. The real NAO's instability at the start of the last 9 s step is "
+        "not reproduced.",
+    "sx 4.5 cm gives the lowest margin":
+        "The measured means tie: the margin is set by the sideways distance to the support foot's outer edge "
+        "and by the double-support rim contacts, which sx barely changes. The true means even grow with sx.",
+    "sx 3.5 cm is the most stable overall":
+        "The measured means tie: the margin is set by the sideways distance to the support foot's outer edge "
+        "and by the double-support rim contacts, which sx barely changes. The true means grow with sx.",
+    "Most to least stable: sy 5 cm, 5.5 cm, 6 cm": RIM,
+    "Below 14 mm the NAO fell during almost every step (here 12 mm)":
+        "The simulated NAO walks at y_off 12 mm: its true CoP reaches the support foot's outer rim at the "
+        "support exchanges (numbers below), as at 14-16 mm, and it comes back each time. Nothing in the "
+        "model tips it over the rim; what made the real NAO fall is not in the model.",
+    "Most to least stable: y_off 16 mm, 15 mm, 14 mm": RIM,
+    "zc 31 cm has unstable moments with margins near zero": RIM,
+    "Only small differences between the settings": RIM,
+    "Where the margin dips, zm 7.5 cm becomes unstable": FLOOR,
+    "The moving foot's ankle has a rather high tracking error, HipYawPitch a smaller but significant one, the "
+    "other hip joint a much smaller one":
+        "In a straight walk the HipYawPitch command is constant, so its error is only its two branches' "
+        "deflection under load. The other hip joint (HipRoll) sweeps about 48 degrees over a step cycle and "
+        "its measured angle lags its commands by about 80 ms (20 ms of them between a command and the next "
+        "reading), so the lag dominates its error. The paper's order needs a HipYawPitch coupling far softer "
+        "than the model's drive estimate (one spring figure for every leg joint), or a hip joint that lags "
+        "less.",
+}
+
+
+def _number(value, unit_mm=True, zero_is_none=False):
+    """value (m, or a fraction) as text; zero_is_none: summary.json's 0 for a phase without cycles."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or math.isnan(value):
+        return "n/a"
+    if zero_is_none and value == 0.0:
+        return "none (no such cycle)"
+    return "%.1f mm" % (value * 1e3) if unit_mm else "%.1f %%" % (value * 100)
+
+
+def run_numbers(label, run):
+    """One run's share of the evidence, as text."""
+    if run is None or run.log is None:
+        return "%s: %s" % (label, experiments.outcome(run))
+    summary = run.result.summary or {}
+    return "%s: %s, FSR CoP error %s in double and %s in single support, true CoP on the edge in %s of the " \
+           "cycles, lowest true margin %s" % (
+               label, experiments.outcome(run), _number(summary.get("cop_error_double_support_mean_m"), zero_is_none=True),
+               _number(summary.get("cop_error_single_support_mean_m"), zero_is_none=True),
+               _number(run.stat(GROUND_TRUTH, "near_edge"), unit_mm=False), _number(run.stat(GROUND_TRUTH, "min")))
+
+
+def diagnosis(claim, runs, verdict):
+    """What the verdicts and the ranked values say, as text: the true margin agreeing where the
+    measured one does not; a ranked statistic floored at 0 or tied."""
+    parts = []
+    if verdict.get(MEASURED) is False and verdict.get(GROUND_TRUTH) is True:
+        parts.append("The simulation's true margin agrees with the finding; the margin the FSRs measure does "
+                     "not.")
+    if claim.statistic is not None and claim.labels:
+        values = [runs[label].stat(MEASURED, claim.statistic) for label in claim.labels
+                  if runs.get(label) is not None and runs[label].log is not None]
+        tolerance = experiments.TOLERANCE[claim.statistic]
+        name = experiments.STATISTICS[claim.statistic]
+        if values and claim.statistic in ("p5", "min") and all(abs(v) <= tolerance for v in values):
+            parts.append("The measured %s is 0 in every run." % name)
+        elif len(values) > 1 and max(values) - min(values) <= tolerance:
+            parts.append("The runs' values of the measured %s lie within the tie tolerance." % name)
+    return " ".join(parts)
+
+
+def explain(claim, runs, verdict, robot):
+    """The cause of one disagreement: the diagnosis, the mechanism (for the nao profile; the ideal
+    robot is the reference without the NAO's drives and sensors) and the runs' numbers."""
+    mechanism = MECHANISMS.get(claim.text, "") if robot == "nao" else ""
+    numbers = "; ".join(run_numbers(label, runs.get(label)) for label in claim.labels)
+    text = " ".join(part for part in (diagnosis(claim, runs, verdict), mechanism) if part)
+    return " ".join(part for part in (text, "Numbers: %s." % numbers if numbers else "") if part)
