@@ -197,22 +197,21 @@ void MimicConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
 
 JointFrictionConstraint::JointFrictionConstraint(btMultiBody* body, int link, double coulomb,
                                                  double viscous)
-    : JointSpaceConstraint(body, link, 2), coulomb_(coulomb), viscous_(viscous) {}
+    : JointSpaceConstraint(body, link, 1), coulomb_(coulomb), viscous_(viscous) {}
 
 void JointFrictionConstraint::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                    btMultiBodyJacobianData& data,
                                                    const btContactSolverInfo& info) {
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+  // One row: a damper of (coulomb + viscous |v|) / kStictionSpeed, saturated at the friction torque
+  // coulomb + viscous |v| (v the joint's rate at the start of the step). Sliding, that is the
+  // Coulomb and viscous torques; below kStictionSpeed it is regularised (a hard stop row chatters
+  // against the contacts at small steps).
   const double dt = info.m_timeStep;
-  for (int row = 0; row < 2; ++row) jacobianA(row)[DofColumn(m_linkA)] = 1.0;
-  // Coulomb: a damper of coulomb / kStictionSpeed, saturated at the Coulomb torque (a hard stop
-  // row chatters against the contacts at small steps).
-  if (coulomb_ > 0.0) {
-    Soften(AddRow(rows, data, info, 0, 0.0, -coulomb_ * dt, coulomb_ * dt),
-           kStictionSpeed / (coulomb_ * dt));
-  }
-  // The damper's impulse lambda = -viscous dt v', so v' = -lambda / (viscous dt).
-  if (viscous_ > 0.0) Soften(AddRow(rows, data, info, 1, 0.0, -1e10, 1e10), 1.0 / (viscous_ * dt));
+  const double bound = coulomb_ + viscous_ * std::abs(m_bodyA->getJointVel(m_linkA));
+  if (!(bound > 0.0)) return;
+  jacobianA(0)[DofColumn(m_linkA)] = 1.0;
+  Soften(AddRow(rows, data, info, 0, 0.0, -bound * dt, bound * dt), kStictionSpeed / (bound * dt));
 }
 
 }  // namespace naowalk::sim

@@ -108,10 +108,10 @@ class MimicConstraint : public JointSpaceConstraint {
   double offset_;
 };
 
-// Friction in one revolute joint's drivetrain, integrated implicitly: a row for the Coulomb
-// torque (at most the Coulomb figure; proportional to the speed below 0.01 rad/s, where a real
-// gear train creeps) and a soft row for the viscous torque -viscous * v' (v' the joint's rate at
-// the end of the step). A zero figure gives no row.
+// Friction in one revolute joint's drivetrain, integrated implicitly: one row that opposes the
+// joint's motion with at most coulomb + viscous |v| (v its rate at the start of the step), and in
+// proportion to the speed below 0.01 rad/s, where a real gear train creeps. No row when both
+// figures are 0.
 class JointFrictionConstraint : public JointSpaceConstraint {
  public:
   JointFrictionConstraint(btMultiBody* body, int link, double coulomb, double viscous);

@@ -60,8 +60,9 @@ struct Measured {
 // Physics steps per 50 Hz controller cycle: the sensors are read once in each.
 constexpr int kStepsPerCycle = 20;
 
-// Median time of one physics step of the standing NAO, its sensors read as the controller does
-// (FSRs and IMU once per 20 ms): the median over control periods of their time over their steps.
+// Median time of one physics step of the standing NAO, advanced and its sensors read as the walk
+// does (one Advance of 20 steps, then FSRs and IMU, per 20 ms): the median over control periods
+// of their time over their steps.
 // Writes the pose for the peer if asked.
 Measured MeasureStanding(const naowalk::sim::SimOptions& options, const Settings& s,
                          const std::string* pose_path) {
@@ -74,7 +75,7 @@ Measured MeasureStanding(const naowalk::sim::SimOptions& options, const Settings
   double sink = 0.0;
   for (int k = 0; k < periods; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (int j = 0; j < kStepsPerCycle; ++j) sim.Advance(options.dt);
+    sim.Advance(kStepsPerCycle * options.dt);  // one control period, as the walk advances
     sink += sim.ReadFsrs().sum() + sim.ReadImu().accel.z();
     const auto t1 = std::chrono::steady_clock::now();
     us[static_cast<size_t>(k)] =
