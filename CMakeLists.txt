@@ -12,6 +12,16 @@ endif()
 # Warnings in project code (never in generated or third-party code). tools/test, and so CI, make
 # them errors; a user's build with a newer compiler only prints them.
 option(NAOWALK_WERROR "Treat warnings in project code as errors" OFF)
+# tools/fuzz's build (clang-14): every target instrumented for libFuzzer, ASan and UBSan, and the
+# harnesses of tests/fuzz built as fuzzers instead of replay tests.
+option(NAOWALK_FUZZ "Build the libFuzzer harnesses (clang only)" OFF)
+if(NAOWALK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "NAOWALK_FUZZ needs clang (tools/fuzz configures clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(NAOWALK_WARNINGS -Wall -Wextra -Wpedantic)
 if(NAOWALK_WERROR)
   list(APPEND NAOWALK_WARNINGS -Werror)
@@ -69,6 +79,7 @@ endforeach()
 add_subdirectory(tests/tools)    # pytest of the Python tools in tools/
 add_subdirectory(tests/project)  # checks of the project itself: self-contained, layered, formatted
 add_subdirectory(tests/bench)
+add_subdirectory(tests/fuzz)     # libFuzzer harnesses; their corpora replayed as tests
 
 include(tests/project/layering.cmake)
 naowalk_check_layering()

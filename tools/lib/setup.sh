@@ -7,18 +7,21 @@ set -euo pipefail
 NAOWALK_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 NAOWALK_BUILD="${NAOWALK_BUILD:-$NAOWALK_ROOT/build}"
 
+# naowalk_missing_packages [LIST]: the packages of LIST (default tools/debian-packages.txt) not
+# installed.
 naowalk_missing_packages() {
-  local pkg missing=()
+  local list="${1:-$NAOWALK_ROOT/tools/debian-packages.txt}" pkg missing=()
   while read -r pkg; do
     [[ -z "$pkg" || "$pkg" == \#* ]] && continue
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
-  done < "$NAOWALK_ROOT/tools/debian-packages.txt"
+  done < "$list"
   echo "${missing[@]:-}"
 }
 
+# naowalk_install_packages [LIST]: installs what naowalk_missing_packages LIST names.
 naowalk_install_packages() {
   local missing
-  missing="$(naowalk_missing_packages)"
+  missing="$(naowalk_missing_packages "$@")"
   [[ -z "$missing" ]] && return 0
   if [[ "$(id -u)" != 0 ]]; then
     echo "naowalk: missing Debian packages; run this, then try again:" >&2
