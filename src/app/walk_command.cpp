@@ -99,6 +99,10 @@ int RunWalkCommand(WalkFlags& flags) {
   WriteSummaryJson(summary, flags.out_dir + "/summary.json");
   if (!flags.quiet) std::cout << SummaryText(summary) << std::flush;
   if (summary.interrupted) return 130;
+  if (!summary.diverged.empty()) {
+    std::cerr << "naowalk: " << summary.diverged << "\n";
+    return kExitFailed;
+  }
   return summary.fell ? kExitFailed : kExitOk;
 }
 

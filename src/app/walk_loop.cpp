@@ -49,7 +49,14 @@ WalkLoopResult WalkLoop::Run(sim::NaoSim& robot, control::WalkController& contro
     const WalkCycle cycle{k, t, lcm_io::ToUtime(robot.TimeS()), record, truth, truth_S};
     for (WalkObserver* observer : observers_) observer->OnCycle(cycle);
 
-    robot.Advance(cycle_s);
+    const double t_robot = robot.TimeS();
+    try {
+      robot.Advance(cycle_s);
+    } catch (const sim::SimulationDiverged& e) {
+      result.diverged = e.what();
+      result.t_reached = t + (e.TimeS() - t_robot);
+      break;
+    }
     result.t_reached = t + cycle_s;
     if (robot.HasFallen()) {
       result.fell = true;

@@ -1,9 +1,10 @@
 #pragma once
 // The 50 Hz walk loop: every cycle the controller runs on the simulated robot, the registered
 // observers see the cycle, and the physics advances one control period; it stops after the plan,
-// at a fall, or when asked to.
+// at a fall, at a divergence of the physics, or when asked to.
 
 #include <csignal>
+#include <string>
 #include <vector>
 
 #include "naowalk/control/walk_controller.hpp"
@@ -17,6 +18,7 @@ namespace naowalk::app {
 struct WalkLoopResult {
   bool fell = false;
   bool interrupted = false;  // stop was set
+  std::string diverged;      // why the physics blew up ("simulation diverged at t = ..."), or ""
   double t_reached = 0.0;    // walk time simulated, s
   double t_standing = 0.0;   // walk time the robot was last seen standing, s
   double wall_s = 0.0;       // wall-clock time of the loop, s

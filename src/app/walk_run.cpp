@@ -66,18 +66,30 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
 
   // Pose B, held until the contacts settle.
   robot.PlaceStanding(check.q_start);
-  robot.Advance(kHoldS);
+  WalkLoopResult walked;
+  try {
+    robot.Advance(kHoldS);
+  } catch (const sim::SimulationDiverged& e) {
+    walked.diverged = e.what();  // no walk: the log holds the parameters alone
+  }
   const double x0 = robot.Truth().X_W_torso.translation().x();
   control::WalkController controller(plan, run.controller, check.q_start);
-  const WalkLoopResult walked = loop.Run(robot, controller, plan, cycle, stop, outputs.realtime);
+  if (walked.diverged.empty()) {
+    walked = loop.Run(robot, controller, plan, cycle, stop, outputs.realtime);
+  }
 
   WalkSummary summary;
   summary.fell = walked.fell;
   summary.fall_time_s = walked.fell ? walked.t_reached : 0.0;
   summary.interrupted = walked.interrupted;
-  if (!walked.fell && !walked.interrupted) {
-    robot.Advance(kHoldS);  // pose B again: a fall while stopping still counts
-    if (robot.HasFallen()) {
+  summary.diverged = walked.diverged;
+  if (!walked.fell && !walked.interrupted && walked.diverged.empty()) {
+    try {
+      robot.Advance(kHoldS);  // pose B again: a fall while stopping still counts
+    } catch (const sim::SimulationDiverged& e) {
+      summary.diverged = e.what();
+    }
+    if (summary.diverged.empty() && robot.HasFallen()) {
       summary.fell = true;
       summary.fall_time_s = plan.Duration() + kHoldS;
     }

@@ -9,6 +9,28 @@
 
 namespace naowalk::app {
 
+namespace {
+
+// text as a JSON string literal.
+std::string JsonString(const std::string& text) {
+  std::ostringstream out;
+  out << '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out << '\\' << c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << static_cast<int>(c)
+          << std::dec;
+    } else {
+      out << c;
+    }
+  }
+  out << '"';
+  return out.str();
+}
+
+}  // namespace
+
 std::string SummaryJson(const WalkSummary& s) {
   std::ostringstream out;
   out << std::setprecision(9) << "{\n";
@@ -20,6 +42,8 @@ std::string SummaryJson(const WalkSummary& s) {
   out << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n";
   number("fall_time_s", s.fall_time_s);
   out << "  \"interrupted\": " << (s.interrupted ? "true" : "false") << ",\n";
+  out << "  \"diverged\": " << (s.diverged.empty() ? "false" : "true") << ",\n";
+  out << "  \"divergence\": " << JsonString(s.diverged) << ",\n";
   number("duration_s", s.duration_s);
   number("distance_m", s.distance_m);
   number("distance_planned_m", s.distance_planned_m);
@@ -51,7 +75,10 @@ std::string SummaryJson(const WalkSummary& s) {
 std::string SummaryText(const WalkSummary& s) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
-  if (s.fell) {
+  if (!s.diverged.empty()) {
+    out << "DIVERGED: " << s.diverged << ", after " << s.steps_completed << " of "
+        << s.steps_planned << " steps\n";
+  } else if (s.fell) {
     out << "FELL at t = " << s.fall_time_s << " s after " << s.steps_completed << " of "
         << s.steps_planned << " steps\n";
   } else if (s.interrupted) {

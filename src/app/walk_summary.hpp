@@ -14,6 +14,7 @@ struct WalkSummary {
   bool fell = false;
   double fall_time_s = 0.0;  // walk time of the fall; 0 when it did not fall
   bool interrupted = false;  // stopped by SIGINT
+  std::string diverged;      // "simulation diverged at t = ...: reason", or "" (it did not)
   double duration_s = 0.0;   // walk time simulated
   double distance_m = 0.0;   // torso x walked (ground truth)
   double distance_planned_m = 0.0;

@@ -19,7 +19,7 @@ find_package(tomlplusplus REQUIRED)
 
 naowalk_module(sim
   SOURCES bullet_world.cpp multibody_constraints.cpp multibody_mass_matrix.cpp
-          robot_constraint_solver.cpp joint_servo.cpp fsr_model.cpp fsr_transfer.cpp ground_truth.cpp imu_model.cpp
+          robot_constraint_solver.cpp joint_servo.cpp fsr_model.cpp fsr_transfer.cpp divergence.cpp ground_truth.cpp imu_model.cpp
           nao_sim.cpp robot_profile.cpp compliant_sole.cpp
           joint_actuator.cpp
   PUBLIC naowalk_common naowalk_model

@@ -347,6 +347,7 @@ void BulletWorld::Impl::CollectContacts() {
       const Vec3 n_on_b = ToEigen(point.m_normalWorldOnB);
       c.n_W = ground_is_b ? n_on_b : Vec3(-n_on_b);
       c.normal_force = point.m_appliedImpulse / dt;
+      c.penetration = std::max(0.0, -point.getDistance());
       c.f_W = (ground_is_b ? impulse_on_a : Vec3(-impulse_on_a)) / dt;
       contacts.push_back(c);
     }

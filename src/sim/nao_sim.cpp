@@ -166,6 +166,7 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
                options.servo_damping_time);
   RequireInput(options.leg_target_spread_s >= 0.0, "leg_target_spread_s", ">= 0 s",
                options.leg_target_spread_s);
+  Validate(options.divergence);
   const model::UrdfModel loaded = model::LoadUrdfModel(options.urdf_path);
   impl_ = std::make_unique<Impl>(loaded, options);
   Impl& s = *impl_;
@@ -309,6 +310,10 @@ void NaoSim::Advance(double seconds) {
     }
     s.world.Step();
     ++s.steps;
+    if (const std::string reason = DivergenceReason(s.world, options_.divergence);
+        !reason.empty()) {
+      throw SimulationDiverged(TimeS(), reason);
+    }
     s.UpdateTruth();
   }
   s.UpdateFsrs();

@@ -21,3 +21,8 @@ target_include_directories(test_walk PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
 target_compile_definitions(test_walk PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
                                              NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_walk naowalk)
+
+# The walk loop itself (src/app/walk_loop.cpp, built into the test): a divergence mid-walk.
+naowalk_module_test(app_walk_loop SOURCES walk_loop_test.cpp ${CMAKE_SOURCE_DIR}/src/app/walk_loop.cpp
+                    DEPS naowalk_control naowalk_sim naowalk_lcm_io naowalk_stability)
+target_include_directories(test_app_walk_loop PRIVATE ${CMAKE_SOURCE_DIR}/src/app)

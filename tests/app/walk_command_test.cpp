@@ -361,6 +361,34 @@ TEST_CASE("--fsr-range 25: the readings saturate at the NAO's working range", "[
   CHECK(LargestFsrReading(walk.stability) == 25.0);
 }
 
+TEST_CASE("A diverging simulation stops the walk: exit 1, the reason, a complete log", "[walk]") {
+  TempDir dir("walk-diverged");
+  // A 1 t torso on the NAO's legs: the feet are driven into the ground while it settles.
+  std::string urdf = ReadText(NAOWALK_SOURCE_DIR "/urdf/nao.urdf");
+  const std::string mass = "<mass value=\"1.04956\"/>";
+  REQUIRE(urdf.find(mass) != std::string::npos);
+  urdf.replace(urdf.find(mass), mass.size(), "<mass value=\"1000\"/>");
+  const std::string inertia = "ixx=\"0.00308361\" iyy=\"0.0028835\" izz=\"0.0015924\"";
+  REQUIRE(urdf.find(inertia) != std::string::npos);
+  urdf.replace(urdf.find(inertia), inertia.size(), "ixx=\"3\" iyy=\"2.8\" izz=\"1.6\"");
+  {
+    std::ofstream out(dir.File("heavy.urdf"));
+    out << urdf;
+  }
+  const Run run = Naowalk(dir, WalkArgs(dir, "--steps 2 --urdf " + dir.File("heavy.urdf")));
+  CHECK(run.exit_code == 1);
+  CHECK_THAT(run.err, Catch::StartsWith("naowalk: simulation diverged at t = ") &&
+                          Catch::Contains("deep in the ground (limit 20 mm)"));
+  CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  CHECK_THAT(summary, Catch::Contains("\"diverged\": true") &&
+                          Catch::Contains("\"divergence\": \"simulation diverged at t = "));
+  // The log is complete up to where it stopped: every event decodes, the parameters are there.
+  const DecodedWalk walk = DecodeWalk(dir);
+  REQUIRE(walk.params.size() == 1);
+  CHECK(walk.states.size() == walk.truth.size());
+}
+
 TEST_CASE("--fsr-nonlinearity and --fsr-hysteresis change the readings and are logged", "[walk]") {
   const auto readings = [](const std::string& name, const std::string& flags) {
     TempDir dir("walk-fsr-transfer-" + name);

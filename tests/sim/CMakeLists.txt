@@ -1,6 +1,6 @@
 naowalk_module_test(sim
   SOURCES bullet_world_test.cpp multibody_constraints_test.cpp multibody_mass_matrix_test.cpp
-          robot_constraint_solver_test.cpp joint_servo_test.cpp fsr_model_test.cpp fsr_transfer_test.cpp
+          robot_constraint_solver_test.cpp joint_servo_test.cpp fsr_model_test.cpp fsr_transfer_test.cpp divergence_test.cpp
           ground_truth_test.cpp imu_model_test.cpp robot_profile_test.cpp
           compliant_sole_test.cpp joint_actuator_test.cpp
           nao_sim_test.cpp

@@ -19,7 +19,7 @@ def _run(p5, near_edge=0.1, minimum=0.0):
     stats = {MEASURED: {"p5": p5, "mean": 0.01, "min": minimum, "near_edge": near_edge},
              TRUTH: {"p5": p5, "mean": 0.03, "min": minimum, "near_edge": near_edge}}
     summary = {"cop_error_double_support_mean_m": 0.1, "cop_error_single_support_mean_m": 0.015}
-    return types.SimpleNamespace(log=object(), fell=False, result=types.SimpleNamespace(summary=summary),
+    return types.SimpleNamespace(log=object(), fell=False, diverged=False, result=types.SimpleNamespace(summary=summary),
                                  stat=lambda source, name: stats[source][name])
 
 

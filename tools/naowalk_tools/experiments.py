@@ -40,7 +40,9 @@ class RunData:
     def __init__(self, label, result, log):
         self.label, self.result, self.log = label, result, log
         summary = result.summary or {}
-        self.fell = bool(summary.get("fell", result.exit_code == 1))
+        # A run whose physics diverged did not walk its plan: it ranks as a fall.
+        self.diverged = bool(summary.get("diverged", False))
+        self.fell = bool(summary.get("fell", result.exit_code == 1)) or self.diverged
         self.stats = analysis.margin_stats(log) if log is not None else None
         self.timing = analysis.timing_stats(log) if log is not None else None
         self.tracking = _tracking_rms(log) if log is not None else {}
@@ -88,6 +90,8 @@ def outcome(run):
         return "not run"
     if run.log is None:
         return run.result.outcome + (" (%s)" % run.result.error if run.result.error else "")
+    if run.diverged:
+        return "diverged (%s)" % (run.result.summary or {}).get("divergence", "")
     if run.fell:
         summary = run.result.summary or {}
         when = summary.get("fall_time_s")

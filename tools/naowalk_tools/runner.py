@@ -71,8 +71,9 @@ class RunSpec:
 
 
 class RunResult:
-    """A finished run: exit code, outcome ("walked", "fell", "bad input" or "crashed (exit N)"),
-    summary (summary.json as a dict, or None), paths, the last stderr line, wall time in s."""
+    """A finished run: exit code, outcome ("walked", "fell", "diverged", "bad input" or
+    "crashed (exit N)"), summary (summary.json as a dict, or None), paths, the last stderr line
+    (for a divergence, its reason), wall time in s."""
 
     def __init__(self, spec, run_dir, exit_code, wall_s):
         self.spec = spec
@@ -89,6 +90,8 @@ class RunResult:
         with open(os.path.join(run_dir, "stderr.txt")) as stream:
             lines = [line.strip() for line in stream if line.strip()]
         self.error = lines[-1] if lines and exit_code not in (0, 1) else ""
+        if self.summary is not None and self.summary.get("diverged"):
+            self.outcome, self.error = "diverged", self.summary.get("divergence", "")
 
     @property
     def has_log(self):

@@ -65,6 +65,7 @@ struct ContactPoint {
   Vec3 n_W = Vec3::UnitZ();   // contact normal, from the ground into the robot
   double normal_force = 0.0;  // N, >= 0
   Vec3 f_W = Vec3::Zero();    // total force of the ground on the robot (normal + friction), N
+  double penetration = 0.0;   // m, how deep the robot's point is in the ground (>= 0)
 };
 
 // Mass, centre of mass and momenta of the whole robot.

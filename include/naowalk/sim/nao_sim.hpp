@@ -15,6 +15,7 @@
 #include "naowalk/model/urdf_model.hpp"
 #include "naowalk/sim/bullet_world.hpp"
 #include "naowalk/sim/compliant_sole.hpp"
+#include "naowalk/sim/divergence.hpp"
 #include "naowalk/sim/fsr_model.hpp"
 #include "naowalk/sim/fsr_transfer.hpp"
 #include "naowalk/sim/ground_truth.hpp"
@@ -45,6 +46,7 @@ struct SimOptions {
   // sum to its normal force. The NAO's sensors work over 0-25 N (urdf/README.md).
   double fsr_range_max = 0.0;
   FsrTransferOptions fsr_transfer{};  // the sensors' nonlinearity and hysteresis (off by default)
+  DivergenceLimits divergence{};      // Advance throws SimulationDiverged past these
   bool quantise_encoders = false;     // measured angles on the encoders' 0.1 degree grid
   ImuOptions imu{};                   // the torso IMU's rate, errors and delay (ideal by default)
   // The FSRs under a compliant sole (compliant_sole.hpp); none: the ideal sharing (fsr_model.hpp).
@@ -91,7 +93,9 @@ class NaoSim : public Robot {
   // entries follow their master). Servos hold the new angles; the clock keeps running.
   void PoseRobot(const Iso3& X_W_torso, std::span<const double> q_joints);
 
-  // Runs the physics for `seconds` (>= 0, a whole number of steps of options.dt).
+  // Runs the physics for `seconds` (>= 0, a whole number of steps of options.dt). Throws
+  // SimulationDiverged after the first step whose state is a blow-up (options.divergence); the
+  // robot then stays as that step left it.
   void Advance(double seconds);
 
   // Robot.
