@@ -243,6 +243,46 @@ double UrdfModel::TotalMass() const {
   return mass;
 }
 
+namespace {
+
+// urdfdom links hold their children by shared_ptr, so a joint from a link to itself makes a cycle
+// that outlives the model. Cutting every link's child lists when the model goes frees it.
+struct UrdfTreeCutter {
+  const urdf::ModelInterfaceSharedPtr& urdf;
+  ~UrdfTreeCutter() {
+    if (!urdf) return;
+    for (auto& [name, link] : urdf->links_) {
+      link->child_links.clear();
+      link->child_joints.clear();
+    }
+  }
+};
+
+// A joint from a link to itself: refused before the tree is walked (it would never end).
+void RequireNoSelfJoint(const urdf::ModelInterface& urdf, const std::string& source) {
+  for (const auto& [name, joint] : urdf.joints_) {
+    if (joint->parent_link_name == joint->child_link_name) {
+      throw InputError(Where(source) + "joint '" + name + "' connects link '" +
+                       joint->child_link_name + "' to itself");
+    }
+  }
+}
+
+// Every link and joint of the file belongs to the tree from the root: a part the tree does not
+// reach is refused rather than silently left out.
+void RequireOneTree(const urdf::ModelInterface& urdf, const UrdfModel& model,
+                    const std::string& source) {
+  const std::string tree = " is not in the tree from the root link '" + urdf.getRoot()->name + "'";
+  for (const auto& [name, joint] : urdf.joints_) {
+    if (model.FindJoint(name) < 0) throw InputError(Where(source) + "joint '" + name + "'" + tree);
+  }
+  for (const auto& [name, link] : urdf.links_) {
+    if (model.FindLink(name) < 0) throw InputError(Where(source) + "link '" + name + "'" + tree);
+  }
+}
+
+}  // namespace
+
 UrdfModel ParseUrdfModel(const std::string& xml, const std::string& base_dir,
                          const std::string& source) {
   urdf::ModelInterfaceSharedPtr urdf;
@@ -252,6 +292,7 @@ UrdfModel ParseUrdfModel(const std::string& xml, const std::string& base_dir,
     urdf = urdf::parseURDF(xml);
     parser_errors = collector.Text();
   }
+  const UrdfTreeCutter cutter{urdf};
   if (!urdf) {
     throw InputError(Where(source) + "malformed URDF" +
                      (parser_errors.empty() ? std::string() : " (" + parser_errors + ")"));
@@ -259,7 +300,9 @@ UrdfModel ParseUrdfModel(const std::string& xml, const std::string& base_dir,
   UrdfModel model;
   model.name = urdf->getName();
   model.source = source;
+  RequireNoSelfJoint(*urdf, source);
   AddLink(*urdf, *urdf->getRoot(), -1, base_dir, source, model);
+  RequireOneTree(*urdf, model, source);
   // Mimic masters by index, now that every joint has one; a mimic must copy an independent joint.
   for (auto& joint : model.joints) {
     const urdf::JointConstSharedPtr urdf_joint = urdf->getJoint(joint.name);

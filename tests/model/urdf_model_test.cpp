@@ -186,6 +186,22 @@ TEST_CASE("a mimic naming a missing joint is rejected by name", "[model]") {
              Catch::Contains("joint 'knuckle' mimics joint 'elbow', which does not exist"));
 }
 
+TEST_CASE("a joint from a link to itself is rejected by name (found by fuzzing)", "[model]") {
+  // urdfdom accepts it, and the link then hung outside the tree: silently left out before.
+  const std::string loop =
+      "<link name=\"tip\"><inertial><mass value=\"0.1\"/><inertia ixx=\"1e-4\" iyy=\"1e-4\" "
+      "izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>"
+      "<joint name=\"twist\" type=\"revolute\"><parent link=\"tip\"/><child link=\"tip\"/>"
+      "<axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>";
+  CHECK_THAT(ErrorOf(SmallModel(loop)),
+             Catch::Contains("joint 'twist' connects link 'tip' to itself"));
+  // On the tree's own links too, where walking the tree would never end.
+  const std::string arm_loop =
+      "<joint name=\"twist\" type=\"revolute\"><parent link=\"arm\"/><child link=\"arm\"/>"
+      "<axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>";
+  CHECK_THAT(ErrorOf(SmallModel(arm_loop)), Catch::Contains("'arm'"));
+}
+
 TEST_CASE("a negative principal moment is rejected", "[model]") {
   const std::string bad =
       "<inertial><mass value=\"1\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" izz=\"-1e-3\" ixy=\"0\" "
