@@ -4,6 +4,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
 #include "naowalk/common/error.hpp"
 
 namespace naowalk::model {
@@ -53,6 +57,14 @@ void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_
 }  // namespace
 
 TriangleMesh LoadMesh(const std::string& path, const Vec3& scale) {
+  // The formats URDF models use. assimp reads many more, but some of its importers hang on
+  // malformed files (its PLY reader loops on a truncated header), so the rest are refused.
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension != ".stl" && extension != ".dae" && extension != ".obj") {
+    throw InputError("mesh file '" + path + "' is not STL (.stl), Collada (.dae) or OBJ (.obj)");
+  }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);

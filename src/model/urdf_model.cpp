@@ -1,6 +1,7 @@
 #include "naowalk/model/urdf_model.hpp"
 
 #include <console_bridge/console.h>
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -258,12 +259,25 @@ struct UrdfTreeCutter {
   }
 };
 
-// A joint from a link to itself: refused before the tree is walked (it would never end).
-void RequireNoSelfJoint(const urdf::ModelInterface& urdf, const std::string& source) {
-  for (const auto& [name, joint] : urdf.joints_) {
-    if (joint->parent_link_name == joint->child_link_name) {
-      throw InputError(Where(source) + "joint '" + name + "' connects link '" +
-                       joint->child_link_name + "' to itself");
+// A joint from a link to itself, found in the XML before urdfdom reads it: urdfdom builds a
+// shared_ptr cycle from it that it never frees (also when it then fails), and walking the tree
+// through it would never end. XML that does not parse is left to urdfdom's own message.
+void RequireNoSelfJoint(const std::string& xml, const std::string& source) {
+  tinyxml2::XMLDocument document;
+  if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) return;
+  const tinyxml2::XMLElement* robot = document.FirstChildElement("robot");
+  if (robot == nullptr) return;
+  for (const tinyxml2::XMLElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* parent = joint->FirstChildElement("parent");
+    const tinyxml2::XMLElement* child = joint->FirstChildElement("child");
+    const char* parent_link = parent != nullptr ? parent->Attribute("link") : nullptr;
+    const char* child_link = child != nullptr ? child->Attribute("link") : nullptr;
+    if (parent_link != nullptr && child_link != nullptr &&
+        std::string_view(parent_link) == child_link) {
+      const char* name = joint->Attribute("name");
+      throw InputError(Where(source) + "joint '" + (name != nullptr ? name : "") +
+                       "' connects link '" + child_link + "' to itself");
     }
   }
 }
@@ -287,6 +301,7 @@ UrdfModel ParseUrdfModel(const std::string& xml, const std::string& base_dir,
                          const std::string& source) {
   urdf::ModelInterfaceSharedPtr urdf;
   std::string parser_errors;
+  RequireNoSelfJoint(xml, source);
   {
     ErrorCollector collector;
     urdf = urdf::parseURDF(xml);
@@ -300,7 +315,6 @@ UrdfModel ParseUrdfModel(const std::string& xml, const std::string& base_dir,
   UrdfModel model;
   model.name = urdf->getName();
   model.source = source;
-  RequireNoSelfJoint(*urdf, source);
   AddLink(*urdf, *urdf->getRoot(), -1, base_dir, source, model);
   RequireOneTree(*urdf, model, source);
   // Mimic masters by index, now that every joint has one; a mimic must copy an independent joint.

@@ -1,6 +1,7 @@
 // libFuzzer harness: the mesh loader (model::LoadMesh, assimp) on any bytes. The first byte picks
-// the file type the bytes are written as (STL, OBJ, Collada, PLY), the rest is the file. Bad input
-// must come out as InputError; anything else escaping, or a crash, is a finding.
+// the file type the bytes are written as (STL, OBJ, Collada, and PLY, which the loader refuses),
+// the rest is the file. Bad input must come out as InputError; anything else escaping, a crash or
+// a hang is a finding.
 #include <unistd.h>
 
 #include <array>

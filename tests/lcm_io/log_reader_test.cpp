@@ -125,3 +125,28 @@ TEST_CASE("Decoding an event as the wrong type names channel and type", "[lcm_io
   CHECK(naowalk::lcm_io::DecodeChannel<naowalk::walk_state_t>(log, "NAOWALK_STATE").size() ==
         kCycles);
 }
+
+TEST_CASE("A corrupt length inside an event is a decode error, not a crash (found by fuzzing)",
+          "[lcm_io]") {
+  naowalk::walk_state_t state;
+  state.num_joints = 1;
+  state.joint_names = {"LHipYawPitch"};
+  state.q_reference = {0.0};
+  state.q_commanded = {0.0};
+  state.q_measured = {0.0};
+  naowalk::lcm_io::Event event;
+  event.channel = "NAOWALK_STATE";
+  event.data.resize(static_cast<std::size_t>(state.getEncodedSize()));
+  REQUIRE(state.encode(event.data.data(), 0, static_cast<int>(event.data.size())) ==
+          static_cast<int>(event.data.size()));
+  // Fingerprint 8, utime 8, step 4, step_kind 1, phase 1, t_step 8, support_foot 1,
+  // num_joints 4: then the first name's length, made negative (the generated decoder throws
+  // std::length_error on it).
+  const std::size_t length_at = 8 + 8 + 4 + 1 + 1 + 8 + 1 + 4;
+  event.data[length_at] = 0x80;
+  naowalk::lcm_io::LogContents log;
+  log.path = "corrupt.lcmlog";
+  log.events.push_back(event);
+  REQUIRE_THROWS_WITH(naowalk::lcm_io::Decode<naowalk::walk_state_t>(log, log.events[0]),
+                      Catch::Contains("corrupt.lcmlog") && Catch::Contains("walk_state_t"));
+}

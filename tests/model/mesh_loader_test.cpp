@@ -49,5 +49,21 @@ TEST_CASE("an unreadable or empty mesh file is named in the error", "[model]") {
   std::filesystem::remove(empty);
 }
 
+TEST_CASE("only STL, Collada and OBJ files are read (found by fuzzing)", "[model]") {
+  // assimp's PLY reader loops for minutes on this truncated header; the loader never hands it one.
+  const auto ply = std::filesystem::temp_directory_path() / "naowalk_mesh_loader_hang.ply";
+  std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float\x01v x\n"
+                        "property float y \n";
+  CHECK_THROWS_WITH(LoadMesh(ply.string()),
+                    Catch::Contains("is not STL (.stl), Collada (.dae) or OBJ (.obj)"));
+  std::filesystem::remove(ply);
+  // The extension's case does not matter.
+  const auto upper = std::filesystem::temp_directory_path() / "naowalk_mesh_loader_box.STL";
+  std::ofstream(upper) << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                          "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+  CHECK(LoadMesh(upper.string()).triangles.size() == 1);
+  std::filesystem::remove(upper);
+}
+
 }  // namespace
 }  // namespace naowalk::model

@@ -45,12 +45,19 @@ struct LogContents {
 LogContents ReadLog(const std::string& path, TruncatedTail tail = TruncatedTail::kError);
 
 // Decodes one event as Msg (an lcm-gen C++ type). Throws LogError naming the log, the channel and
-// the type when the fingerprint or the size does not match.
+// the type when the fingerprint or the size does not match, or when a corrupt length inside makes
+// the generated decoder throw (a negative string length, an array too large to allocate).
 template <class Msg>
 Msg Decode(const LogContents& log, const Event& event) {
   Msg msg;
   const int size = static_cast<int>(event.data.size());
-  if (msg.decode(event.data.data(), 0, size) != size) {
+  int decoded = -1;
+  try {
+    decoded = msg.decode(event.data.data(), 0, size);
+  } catch (const std::exception&) {
+    decoded = -1;  // std::length_error, std::bad_alloc: a length field read from corrupt bytes
+  }
+  if (decoded != size) {
     throw LogError(log.path + ": an event on " + event.channel + " at utime " +
                    std::to_string(event.utime) + " does not decode as " + Msg::getTypeName());
   }

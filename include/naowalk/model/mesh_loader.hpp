@@ -1,6 +1,6 @@
 #pragma once
-// Triangle meshes read through assimp (STL, OBJ, COLLADA, ...): the one mesh loader, for Bullet's
-// collision hulls and the renderer's visuals alike.
+// Triangle meshes read through assimp (STL, COLLADA, OBJ: the formats URDF models use): the one
+// mesh loader, for Bullet's collision hulls and the renderer's visuals alike.
 
 #include <string>
 
@@ -11,8 +11,8 @@ namespace naowalk::model {
 
 // Every triangle of the file in its frame: the scene's node transforms applied, then scale (per
 // axis). Normals are the file's, or smooth ones where it has none, carried through the same
-// transforms; points and lines are dropped. InputError naming the file when assimp cannot read
-// it or it holds no triangles.
+// transforms; points and lines are dropped. InputError naming the file when its extension is none
+// of .stl, .dae, .obj (any case), when assimp cannot read it, or when it holds no triangles.
 TriangleMesh LoadMesh(const std::string& path, const Vec3& scale = Vec3::Ones());
 
 }  // namespace naowalk::model
