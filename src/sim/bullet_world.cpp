@@ -31,8 +31,9 @@ constexpr int kGroundGroup = 1;
 constexpr int kRobotGroup = 2;
 constexpr int kFirstLimbBit = 2;
 constexpr int kLastLimbBit = 30;
-// Half size of the ground box (its top face is z = 0), m.
-constexpr double kGroundHalfSize = 50.0;
+// Half size of the ground box (its top face is z = 0), m: the longest walk a plan allows (1000
+// steps of sx 0.2 m, about 400 m) stays on it. (At 50 m, a 1000-step soak walked off its edge.)
+constexpr double kGroundHalfSize = 1000.0;
 constexpr double kGroundHalfThickness = 0.5;
 // Collision margin of convex hull meshes (added around the hull by Bullet), m.
 constexpr double kHullMargin = 0.0005;
