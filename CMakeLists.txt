@@ -17,6 +17,18 @@ if(NAOWALK_WERROR)
   list(APPEND NAOWALK_WARNINGS -Werror)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over everything built here (tools/test
+# --sanitize, its own build folder). Any UB report stops the binary. GCC 12's flow analysis gives
+# false maybe-uninitialized warnings with the sanitizers (inside std::regex), so there that one
+# warning is printed but not an error.
+option(NAOWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(NAOWALK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  list(APPEND NAOWALK_WARNINGS -Wno-error=maybe-uninitialized)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 
@@ -50,8 +62,13 @@ function(naowalk_module name)
   set_property(GLOBAL PROPERTY NAOWALK_${name}_PRIVATE ${ARG_PRIVATE})
 endfunction()
 
+# The tests of the sanitizer run (tools/test --sanitize) have the label "sanitize"; this target
+# builds what they run.
+add_custom_target(naowalk_sanitize_tests)
+
 # naowalk_module_test(NAME SOURCES... [DEPS targets...] [LABELS labels...])
-# One Catch2 executable per module, registered with ctest as test_<name>.
+# One Catch2 executable per module, registered with ctest as test_<name>, part of the sanitizer
+# run.
 function(naowalk_module_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(test_${name} ${ARG_SOURCES})
@@ -59,7 +76,8 @@ function(naowalk_module_test name)
   target_link_libraries(test_${name} PRIVATE naowalk_catch_main ${ARG_DEPS})
   add_test(NAME test_${name} COMMAND test_${name} --durations yes
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(test_${name} PROPERTIES LABELS "${name};${ARG_LABELS}")
+  set_tests_properties(test_${name} PROPERTIES LABELS "${name};${ARG_LABELS};sanitize")
+  add_dependencies(naowalk_sanitize_tests test_${name})
 endfunction()
 
 foreach(module ${NAOWALK_MODULE_ORDER} app)

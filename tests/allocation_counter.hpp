@@ -4,7 +4,8 @@
 
 namespace naowalk::testing {
 
-// Number of global operator new calls so far (all forms are replaced in allocation_counter.cpp).
+// Number of global operator new calls so far (all forms, nothrow too, are replaced in
+// allocation_counter.cpp).
 long AllocationCount();
 
 }  // namespace naowalk::testing

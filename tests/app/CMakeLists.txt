@@ -1,11 +1,12 @@
 # End-to-end checks of the naowalk executable (shell scripts, registered with ctest).
 add_test(NAME test_app_plan
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.sh $<TARGET_FILE:naowalk>)
-set_tests_properties(test_app_plan PROPERTIES LABELS "app")
+set_tests_properties(test_app_plan PROPERTIES LABELS "app;sanitize")
 add_test(NAME test_app_sim
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_test.sh $<TARGET_FILE:naowalk>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(test_app_sim PROPERTIES LABELS "app;sim")
+set_tests_properties(test_app_sim PROPERTIES LABELS "app;sim;sanitize")
+add_dependencies(naowalk_sanitize_tests naowalk)
 
 # `naowalk render` end to end (Catch2 running the built executable on synthetic LCM logs).
 naowalk_module_test(app SOURCES render_command_test.cpp

@@ -13,14 +13,18 @@ using naowalk::testing::Encoded;
 
 namespace {
 
-// Collects the messages LCM decodes and hands to a subscriber.
+// Collects the messages LCM decodes and hands to a subscriber. A plain function with a context
+// (subscribeFunction), not LCM's member-function subscribe: GCC 12's -fsanitize=vptr check of the
+// member-function-pointer call inside LCM's callback reads a wrong object and crashes the
+// sanitizer build; the subscription itself is sound.
 template <class Msg>
 struct Received {
   std::vector<Msg> messages;
   std::vector<std::string> channels;
-  void Handle(const lcm::ReceiveBuffer*, const std::string& channel, const Msg* msg) {
-    messages.push_back(*msg);
-    channels.push_back(channel);
+  static void Handle(const lcm::ReceiveBuffer*, const std::string& channel, const Msg* msg,
+                     Received* received) {
+    received->messages.push_back(*msg);
+    received->channels.push_back(channel);
   }
 };
 
@@ -30,7 +34,7 @@ Received<Msg> RoundTrip(LcmPublisher& publisher, std::string_view channel,
                         const std::vector<Msg>& sent) {
   Received<Msg> received;
   lcm::Subscription* subscription =
-      publisher.lcm().subscribe(std::string(channel), &Received<Msg>::Handle, &received);
+      publisher.lcm().subscribeFunction(std::string(channel), &Received<Msg>::Handle, &received);
   for (const Msg& msg : sent) {
     naowalk::lcm_io::Publish(publisher, channel, msg);
     REQUIRE(publisher.lcm().handleTimeout(1000) > 0);

@@ -1,6 +1,7 @@
 # Sourced by tools/walk, tools/test and tools/bench: install missing Debian packages, configure and
 # build (naowalk_build [TARGET ...]: only those targets and what they need; default everything).
-# NAOWALK_CMAKE_ARGS: extra configure arguments (tools/test turns warnings into errors with them).
+# NAOWALK_CMAKE_ARGS: extra configure arguments (tools/test turns warnings into errors with them);
+# NAOWALK_BUILD_TYPE: the CMake build type (Release; tools/test --sanitize: RelWithDebInfo).
 # Idempotent: a second run installs nothing and rebuilds only what changed.
 set -euo pipefail
 
@@ -36,7 +37,8 @@ naowalk_build() {
   mkdir -p "$NAOWALK_BUILD"
   local log="$NAOWALK_BUILD/build.log" targets=()
   if [[ $# -gt 0 ]]; then targets=(--target "$@"); fi
-  if ! { cmake -S "$NAOWALK_ROOT" -B "$NAOWALK_BUILD" -DCMAKE_BUILD_TYPE=Release ${NAOWALK_CMAKE_ARGS:-} &&
+  if ! { cmake -S "$NAOWALK_ROOT" -B "$NAOWALK_BUILD" -DCMAKE_BUILD_TYPE="${NAOWALK_BUILD_TYPE:-Release}" \
+           ${NAOWALK_CMAKE_ARGS:-} &&
          cmake --build "$NAOWALK_BUILD" -j "$(nproc)" "${targets[@]}"; } >"$log" 2>&1; then
     grep -v -E '^\[ *[0-9]+%\]' "$log" | tail -n 60 >&2
     echo "naowalk: build failed (full log: $log)" >&2
