@@ -15,6 +15,7 @@
 #include "naowalk/common/error.hpp"
 #include "naowalk/ik/ik_method.hpp"
 #include "physics_options.hpp"
+#include "seed_option.hpp"
 #include "video_options.hpp"
 #include "walk_params_options.hpp"
 #include "walk_run.hpp"
@@ -33,7 +34,7 @@ struct WalkFlags {
   sim::SimOptions sim;
   PhysicsFlags physics;
   double fsr_noise_N = 0.0;  // --fsr-noise: sigma and largest bias
-  std::int64_t seed = 0;
+  std::string seed = "0";    // seed_option.hpp
   WalkOutputs outputs;
   std::string config;  // read before parsing (config_file.hpp); kept for --help
   std::string out_dir = "out";
@@ -71,8 +72,7 @@ void Resolve(WalkFlags& f) {
   const double steps_per_cycle = c.cycle_s / f.sim.dt;
   RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
                "a divisor of the 0.02 s control period", f.sim.dt);
-  RequireInput(f.seed >= 0, "--seed", ">= 0", static_cast<double>(f.seed));
-  f.sim.seed = static_cast<std::uint64_t>(f.seed);
+  f.sim.seed = ParseSeed(f.seed);
   f.outputs.progress = !f.quiet && isatty(STDERR_FILENO);
   if (f.video.Wanted()) f.outputs.video = ToWalkVideoOptions(f.video, c.cycle_s);
 }
@@ -140,7 +140,8 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
                   "Each FSR saturates at this reading, the sensor's working range [N]; 0: never")
       ->capture_default_str();
   AddPhysicsOptions(*cmd, f->sim, f->physics);
-  cmd->add_option("--seed", f->seed, "Seed of every random generator")->capture_default_str();
+  cmd->add_option("--seed", f->seed, "Seed of every random generator, in [0, 2^64 - 1]")
+      ->capture_default_str();
   cmd->add_option("--urdf", f->sim.urdf_path, "Robot model")->capture_default_str();
   cmd->add_option("--log", f->outputs.log_path, "LCM event log to write (simulated time stamps)")
       ->capture_default_str();
