@@ -24,7 +24,7 @@ int Main(int argc, char** argv) {
   try {
     // Reverse order: CLI11's vector form takes the last argument first.
     std::vector<std::string> args =
-        ExpandConfigFile(std::vector<std::string>(argv + std::min(argc, 1), argv + argc));
+        ExpandConfigFile(root, std::vector<std::string>(argv + std::min(argc, 1), argv + argc));
     std::reverse(args.begin(), args.end());
     root.parse(args);
   } catch (const CLI::Success& e) {

@@ -141,6 +141,7 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   AddPhysicsOptions(*cmd, f->sim, f->physics);
   cmd->add_option("--seed", f->seed, "Seed of every random generator, in [0, 2^64 - 1]")
+      ->type_name("UINT")  // an integer, also in --config files
       ->capture_default_str();
   cmd->add_option("--urdf", f->sim.urdf_path, "Robot model")->capture_default_str();
   cmd->add_option("--log", f->outputs.log_path, "LCM event log to write (simulated time stamps)")

@@ -616,13 +616,52 @@ TEST_CASE("--config reads flags from TOML; flags on the command line win", "[wal
   REQUIRE(params.size() == 1);
   CHECK(params[0].speed_fraction == 0.7);
   CHECK_FALSE(params[0].measure);
+  // A seed given in the file is an integer, as on the command line.
   {
-    std::ofstream toml(dir.File("bad.toml"));
-    toml << "stepz = 2\n";
+    std::ofstream toml(dir.File("seed.toml"));
+    toml << "steps = 2\nseed = 7\nfsr-noise = 0.2\ntiming = \"off\"\n";
   }
-  const Run bad = Naowalk(dir, WalkArgs(dir, "--config '" + dir.File("bad.toml") + "'"));
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("--stepz") != std::string::npos);
+  const Run seeded = Naowalk(dir, WalkArgs(dir, "--config '" + dir.File("seed.toml") + "'"));
+  INFO(seeded.err);
+  CHECK(seeded.exit_code == 0);
+}
+
+TEST_CASE("--config refuses a malformed file: one line with file:line and key, exit 2", "[walk]") {
+  TempDir dir("walk-config-bad");
+  struct Case {
+    std::string toml;
+    int line;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"steps = [1,2\n", 1, "array"},                          // unclosed array
+      {"[[[\n", 1, "parsing key"},                             // not TOML
+      {"ts = 1.0\nsteps = 2\nsteps = 3\n", 3, "'steps'"},      // duplicate key
+      {"steps = 2\nstepz = 2\n", 2, "unknown key 'stepz'"},    // no such flag
+      {"config = 'other.toml'\n", 1, "unknown key 'config'"},  // no nesting
+      {"steps = \"two\"\n", 1, "steps must be an integer, got string"},
+      {"ts = true\n", 1, "ts must be a number, got boolean"},
+      {"measure = 1\n", 1, "measure must be a boolean (true or false), got integer"},
+      {"ik = 2\n", 1, "ik must be a string, got integer"},
+      {"seed = 1.5\n", 1, "seed must be an integer, got floating-point"},
+      {"steps = 2\n\n[script]\nrepeat = 2\n", 3, "table [script]"},  // no tables read yet
+  };
+  for (const Case& c : cases) {
+    const std::string file = dir.File("bad.toml");
+    {
+      std::ofstream toml(file);
+      toml << c.toml;
+    }
+    const Run run = Naowalk(dir, WalkArgs(dir, "--config '" + file + "'"));
+    INFO(c.toml << " -> " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find(file + ":" + std::to_string(c.line) + ": ") != std::string::npos);
+    CHECK(run.err.find(c.message) != std::string::npos);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+  }
+  const Run missing = Naowalk(dir, WalkArgs(dir, "--config /nonexistent/walk.toml"));
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("cannot read '/nonexistent/walk.toml'") != std::string::npos);
 }
 
 TEST_CASE("SIGINT during a walk leaves a log that decodes to its last complete message", "[walk]") {
