@@ -29,6 +29,20 @@ if(NAOWALK_SANITIZE)
   list(APPEND NAOWALK_WARNINGS -Wno-error=maybe-uninitialized)
 endif()
 
+# cmake --install: naowalk in <prefix>/bin, its data (urdf/, the LCM types' .lcm files and Python
+# package, the Python tools) in <prefix>/share/naowalk, the LCM types' C++ headers in
+# <prefix>/include/naowalk and their jar in <prefix>/share/java. naowalk finds urdf/ there, or next
+# to itself: a build folder links urdf to the source's.
+include(GNUInstallDirs)
+set(NAOWALK_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/naowalk)
+if(NOT CMAKE_BINARY_DIR STREQUAL CMAKE_SOURCE_DIR)
+  file(CREATE_LINK ${CMAKE_SOURCE_DIR}/urdf ${CMAKE_BINARY_DIR}/urdf SYMBOLIC)
+endif()
+install(DIRECTORY urdf DESTINATION ${NAOWALK_INSTALL_DATADIR})
+install(DIRECTORY tools/naowalk_tools DESTINATION ${NAOWALK_INSTALL_DATADIR}/python
+        PATTERN __pycache__ EXCLUDE)
+install(FILES tools/python-requirements.txt DESTINATION ${NAOWALK_INSTALL_DATADIR})
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 

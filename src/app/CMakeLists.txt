@@ -10,3 +10,7 @@ target_link_libraries(naowalk PRIVATE ${NAOWALK_APP_LINKS} CLI11::CLI11 tomlplus
 set_property(GLOBAL PROPERTY NAOWALK_app_PRIVATE ${NAOWALK_APP_LINKS})
 target_compile_definitions(naowalk PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
 set_target_properties(naowalk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The data folder as seen from the executable's, for an installed naowalk (data_file.hpp).
+file(RELATIVE_PATH data_from_bin /${CMAKE_INSTALL_BINDIR} /${NAOWALK_INSTALL_DATADIR})
+target_compile_definitions(naowalk PRIVATE NAOWALK_DATA_FROM_BIN="${data_from_bin}")
+install(TARGETS naowalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "data_file.hpp"
 #include "naowalk/common/nao_layout.hpp"
 #include "naowalk/kinematics/nao_legs.hpp"
 #include "naowalk/model/urdf_kinematics.hpp"
@@ -120,7 +121,7 @@ void PrintInfo(const std::string& urdf_path) {
 void RegisterInfoCommand(CLI::App& root, int& exit_code) {
   CLI::App* info = root.add_subcommand(
       "info", "Links, joints with limits, total mass and CoM of the URDF model.");
-  auto urdf = std::make_shared<std::string>("urdf/nao.urdf");
+  auto urdf = std::make_shared<std::string>(DataFile("urdf/nao.urdf"));
   info->add_option("--urdf", *urdf, "the robot model")->capture_default_str();
   info->callback([urdf, &exit_code] {
     PrintInfo(*urdf);

@@ -1,5 +1,6 @@
 #include "physics_options.hpp"
 
+#include "data_file.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/sim/robot_profile.hpp"
 
@@ -29,7 +30,10 @@ void AddPhysicsOptions(CLI::App& cmd, sim::SimOptions& options, PhysicsFlags& fl
 }
 
 void ResolvePhysicsOptions(const PhysicsFlags& flags, sim::SimOptions& options) {
-  sim::ApplyRobotProfile(flags.robot, flags.robot_file, options);
+  // The nao profile's own file is found as naowalk's data (data_file.hpp).
+  const bool own_file = flags.robot == "nao" && flags.robot_file.empty();
+  sim::ApplyRobotProfile(flags.robot, own_file ? DataFile(sim::kNaoRobotFile) : flags.robot_file,
+                         options);
   RequireFinite("--dt", options.dt);
   RequireInput(options.dt >= 1e-4 && options.dt <= 5e-3, "--dt", "in [0.0001, 0.005] s",
                options.dt);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "data_file.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/lcm_io/channels.hpp"
 #include "naowalk/lcm_io/log_reader.hpp"
@@ -90,7 +91,7 @@ lipm::WalkPlan PlanOf(const naowalk::walk_params_t& p, const std::string& log) {
 // The model named by --urdf, else by the log's walk parameters, else the project's NAO.
 model::UrdfModel LoadModel(const std::string& flag, const std::string& logged) {
   if (!flag.empty()) return model::LoadUrdfModel(flag);
-  const std::string path = logged.empty() ? std::string(kDefaultUrdf) : logged;
+  const std::string path = logged.empty() ? DataFile(std::string(kDefaultUrdf)) : logged;
   try {
     return model::LoadUrdfModel(path);
   } catch (const InputError& e) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "data_file.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/model/standing_pose.hpp"
 #include "naowalk/sim/fsr_model.hpp"
@@ -109,6 +110,7 @@ void RegisterStandCommand(CLI::App& root, int& exit_code) {
       "stand", "Place the simulated NAO in the standing pose and let it hold it.");
   auto settings = std::make_shared<StandSettings>();
   stand->add_option("--duration", settings->duration, "simulated time, s")->capture_default_str();
+  settings->sim.urdf_path = DataFile(settings->sim.urdf_path);
   stand->add_option("--urdf", settings->sim.urdf_path, "the robot model")->capture_default_str();
   stand->add_option("--out", settings->out, "output folder for stand.json")->capture_default_str();
   AddPhysicsOptions(*stand, settings->sim, settings->physics);

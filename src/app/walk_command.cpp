@@ -12,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "data_file.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/ik/ik_method.hpp"
 #include "physics_options.hpp"
@@ -143,6 +144,7 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--seed", f->seed, "Seed of every random generator, in [0, 2^64 - 1]")
       ->type_name("UINT")  // an integer, also in --config files
       ->capture_default_str();
+  f->sim.urdf_path = DataFile(f->sim.urdf_path);
   cmd->add_option("--urdf", f->sim.urdf_path, "Robot model")->capture_default_str();
   cmd->add_option("--log", f->outputs.log_path, "LCM event log to write (simulated time stamps)")
       ->capture_default_str();

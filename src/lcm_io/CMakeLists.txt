@@ -64,6 +64,11 @@ add_custom_target(naowalk_lcmtypes_cpp DEPENDS ${cpp_headers})
 add_custom_target(naowalk_lcmtypes_python ALL DEPENDS ${python_modules})
 add_custom_target(naowalk_lcmtypes_jar ALL DEPENDS ${NAOWALK_LCMTYPES_JAR})
 
+install(DIRECTORY ${NAOWALK_LCMTYPES_CPP_DIR}/naowalk DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${NAOWALK_PYTHON_DIR}/naowalk DESTINATION ${NAOWALK_INSTALL_DATADIR}/python)
+install(FILES ${NAOWALK_LCMTYPES_JAR} DESTINATION ${CMAKE_INSTALL_DATADIR}/java)
+install(FILES ${NAOWALK_LCM_FILES} DESTINATION ${NAOWALK_INSTALL_DATADIR}/lcmtypes)
+
 # The generated C++ headers as a target. SYSTEM: warnings in generated code are not ours.
 add_library(naowalk_lcmtypes INTERFACE)
 target_include_directories(naowalk_lcmtypes SYSTEM INTERFACE ${NAOWALK_LCMTYPES_CPP_DIR})

@@ -22,3 +22,8 @@ target_include_directories(test_walk PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
 target_compile_definitions(test_walk PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
                                              NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(test_walk naowalk)
+
+# `cmake --install` into a temporary prefix, the installed naowalk walking from a temporary folder.
+add_test(NAME test_app_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(test_app_install PROPERTIES LABELS "app" TIMEOUT 300)

@@ -317,7 +317,9 @@ TEST_CASE("--robot: IMU and FSRs against the truth, exact or as the NAO's", "[wa
   REQUIRE(nao.exit_code == 0);
   const DecodedWalk walk = DecodeWalk(dir);
   REQUIRE(walk.params.front().robot == "nao");
-  CHECK(walk.params.front().robot_file == "urdf/nao-robot.toml");
+  // The profile's own file, found next to the executable (the build folder's urdf link).
+  const std::filesystem::path exe_folder = std::filesystem::path(NAOWALK_EXE).parent_path();
+  CHECK(walk.params.front().robot_file == (exe_folder / "urdf/nao-robot.toml").string());
   std::map<std::int64_t, const naowalk::sim_truth_t*> truth_at;
   for (const naowalk::sim_truth_t& t : walk.truth) truth_at[t.utime] = &t;
   double largest_gyro_error = 0.0;
