@@ -1,11 +1,12 @@
 # End-to-end checks of the naowalk executable (shell scripts, registered with ctest).
 add_test(NAME test_app_plan
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plan_cli_test.sh $<TARGET_FILE:naowalk>)
-set_tests_properties(test_app_plan PROPERTIES LABELS "app")
+set_tests_properties(test_app_plan PROPERTIES LABELS "app;sanitize")
 add_test(NAME test_app_sim
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli_test.sh $<TARGET_FILE:naowalk>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(test_app_sim PROPERTIES LABELS "app;sim")
+set_tests_properties(test_app_sim PROPERTIES LABELS "app;sim;sanitize")
+add_dependencies(naowalk_sanitize_tests naowalk)
 
 # `naowalk render` end to end (Catch2 running the built executable on synthetic LCM logs).
 naowalk_module_test(app SOURCES render_command_test.cpp
@@ -26,3 +27,8 @@ add_dependencies(test_walk naowalk)
 naowalk_module_test(app_walk_loop SOURCES walk_loop_test.cpp ${CMAKE_SOURCE_DIR}/src/app/walk_loop.cpp
                     DEPS naowalk_control naowalk_sim naowalk_lcm_io naowalk_stability)
 target_include_directories(test_app_walk_loop PRIVATE ${CMAKE_SOURCE_DIR}/src/app)
+
+# `cmake --install` into a temporary prefix, the installed naowalk walking from a temporary folder.
+add_test(NAME test_app_install
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(test_app_install PROPERTIES LABELS "app" TIMEOUT 300)
