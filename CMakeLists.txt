@@ -112,6 +112,7 @@ add_subdirectory(tests/tools)    # pytest of the Python tools in tools/
 add_subdirectory(tests/project)  # checks of the project itself: self-contained, layered, formatted
 add_subdirectory(tests/bench)
 add_subdirectory(tests/fuzz)     # libFuzzer harnesses; their corpora replayed as tests
+add_subdirectory(tests/soak)     # the long-run soak (label soak, not in the default run)
 
 include(tests/project/layering.cmake)
 naowalk_check_layering()

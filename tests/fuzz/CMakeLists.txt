@@ -1,7 +1,8 @@
 # libFuzzer harnesses, one per input format the user hands naowalk (NAME_fuzz.cpp), each with a
 # seed corpus (corpus/NAME/) and the crashes found so far (crashes/NAME/, kept as regressions).
 # With NAOWALK_FUZZ (tools/fuzz: clang-14, its own build folder) each is fuzz_NAME, a libFuzzer
-# binary; in every other build each is test_fuzz_NAME, which replays both folders once.
+# binary; in every other build each is test_fuzz_NAME, which replays both folders once (also in
+# the sanitizer run).
 set(deps_urdf naowalk_model)
 set(deps_mesh naowalk_model)
 set(deps_lcm_log naowalk_lcm_io naowalk_lipm)
@@ -19,6 +20,7 @@ foreach(name urdf mesh lcm_log)
              COMMAND test_fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}
                      ${CMAKE_CURRENT_SOURCE_DIR}/crashes/${name}
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(test_fuzz_${name} PROPERTIES LABELS "fuzz")
+    set_tests_properties(test_fuzz_${name} PROPERTIES LABELS "fuzz;sanitize")
+    add_dependencies(naowalk_sanitize_tests test_fuzz_${name})
   endif()
 endforeach()

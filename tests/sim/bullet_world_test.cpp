@@ -132,14 +132,19 @@ TEST_CASE("an STL box collides through assimp and rests at its half height", "[s
   Iso3 X = Iso3::Identity();
   X.translation() = Vec3(0, 0, half.z() + 0.02);
   world.SetState(X, std::vector<double>{});
-  for (int k = 0; k < 1000; ++k) world.Step();
+  // Resting on the ground, the contacts carry the weight: on average over the last 200 steps (a
+  // hull's contact points shift from step to step, and one step's sum by about 1 % with them).
+  double normal_sum = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    world.Step();
+    if (k < 800) continue;
+    for (const ContactPoint& c : world.Contacts()) normal_sum += c.normal_force;
+  }
   const Iso3 X_rest = world.LinkPose(0);
-  // Resting on the ground: the centre at the half height (collision margin 0.5 mm), level.
+  // The centre at the half height (collision margin 0.5 mm), level.
   CHECK(X_rest.translation().z() == Approx(half.z()).margin(1e-3));
   CHECK(MaxAbsDiff(X_rest.linear(), Mat3::Identity()) < 1e-3);
-  double normal = 0.0;
-  for (const ContactPoint& c : world.Contacts()) normal += c.normal_force;
-  CHECK(normal == Approx(0.5 * options.gravity).epsilon(1e-3));
+  CHECK(normal_sum / 200.0 == Approx(0.5 * options.gravity).epsilon(1e-3));
   std::filesystem::remove(path);
 }
 
