@@ -1,6 +1,7 @@
 #include "naowalk/lcm_io/log_reader.hpp"
 
 #include <catch2/catch.hpp>
+#include <fstream>
 #include <string>
 
 #include "naowalk/lcm_io/log_file_publisher.hpp"
@@ -128,7 +129,7 @@ TEST_CASE("Decoding an event as the wrong type names channel and type", "[lcm_io
 
 TEST_CASE("A corrupt length inside an event is a decode error, not a crash (found by fuzzing)",
           "[lcm_io]") {
-  naowalk::walk_state_t state;
+  naowalk::walk_state_t state{};
   state.num_joints = 1;
   state.joint_names = {"LHipYawPitch"};
   state.q_reference = {0.0};
@@ -149,4 +150,55 @@ TEST_CASE("A corrupt length inside an event is a decode error, not a crash (foun
   log.events.push_back(event);
   REQUIRE_THROWS_WITH(naowalk::lcm_io::Decode<naowalk::walk_state_t>(log, log.events[0]),
                       Catch::Contains("corrupt.lcmlog") && Catch::Contains("walk_state_t"));
+}
+
+TEST_CASE("The count fields sit where count_fields.hpp says", "[lcm_io]") {
+  const auto count_at = [](const std::vector<std::uint8_t>& data, std::size_t offset) {
+    return (data[offset] << 24) | (data[offset + 1] << 16) | (data[offset + 2] << 8) |
+           data[offset + 3];
+  };
+  naowalk::walk_state_t state{};
+  state.num_joints = 3;
+  state.joint_names = {"a", "b", "c"};
+  state.q_reference = state.q_commanded = state.q_measured = {0.0, 0.0, 0.0};
+  std::vector<std::uint8_t> data(static_cast<std::size_t>(state.getEncodedSize()));
+  state.encode(data.data(), 0, static_cast<int>(data.size()));
+  CHECK(count_at(data, naowalk::lcm_io::CountFields<naowalk::walk_state_t>::kFields[0].offset) ==
+        3);
+  naowalk::stability_t stability{};
+  stability.num_aos_points = 5;
+  stability.aos_S.assign(5, std::vector<double>(2, 0.0));
+  data.assign(static_cast<std::size_t>(stability.getEncodedSize()), 0);
+  stability.encode(data.data(), 0, static_cast<int>(data.size()));
+  CHECK(count_at(data, naowalk::lcm_io::CountFields<naowalk::stability_t>::kFields[0].offset) == 5);
+}
+
+TEST_CASE("An array count larger than the event is refused before it is allocated (fuzzing)",
+          "[lcm_io]") {
+  naowalk::stability_t stability{};
+  stability.num_aos_points = 1;
+  stability.aos_S.assign(1, std::vector<double>(2, 0.0));
+  naowalk::lcm_io::Event event;
+  event.channel = "NAOWALK_STABILITY";
+  event.data.resize(static_cast<std::size_t>(stability.getEncodedSize()));
+  stability.encode(event.data.data(), 0, static_cast<int>(event.data.size()));
+  const std::size_t at = naowalk::lcm_io::CountFields<naowalk::stability_t>::kFields[0].offset;
+  // 2^27 points: 3.2 GB of vectors that this machine could allocate, for a 350-byte event.
+  event.data[at] = 0x08;
+  event.data[at + 1] = event.data[at + 2] = event.data[at + 3] = 0;
+  naowalk::lcm_io::LogContents log;
+  log.path = "huge.lcmlog";
+  log.events.push_back(event);
+  const auto peak_kb = [] {  // the process's peak resident memory, kB
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+    }
+    return 0L;
+  };
+  const long before = peak_kb();
+  REQUIRE_THROWS_WITH(naowalk::lcm_io::Decode<naowalk::stability_t>(log, log.events[0]),
+                      Catch::Contains("huge.lcmlog") && Catch::Contains("stability_t"));
+  CHECK(peak_kb() - before < 100 * 1024);  // refused before the generated decoder allocates
 }

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "naowalk/lcm_io/count_fields.hpp"
 #include "naowalk/lcm_io/event.hpp"
 
 namespace naowalk::lcm_io {
@@ -45,17 +46,30 @@ struct LogContents {
 LogContents ReadLog(const std::string& path, TruncatedTail tail = TruncatedTail::kError);
 
 // Decodes one event as Msg (an lcm-gen C++ type). Throws LogError naming the log, the channel and
-// the type when the fingerprint or the size does not match, or when a corrupt length inside makes
-// the generated decoder throw (a negative string length, an array too large to allocate).
+// the type when the fingerprint or the size does not match, when an array count is negative or
+// larger than the event's bytes allow (count_fields.hpp), or when a corrupt string length makes
+// the generated decoder throw.
 template <class Msg>
 Msg Decode(const LogContents& log, const Event& event) {
   Msg msg;
   const int size = static_cast<int>(event.data.size());
   int decoded = -1;
+  // A count that more elements than the event has bytes for would take: corrupt, refused before
+  // the generated decoder allocates for it.
+  bool counts_fit = true;
+  for (const CountField& field : CountFields<Msg>::kFields) {
+    if (field.offset + 4 > event.data.size()) continue;  // too short: the decoder says so
+    const std::uint8_t* p = &event.data[field.offset];
+    const std::int32_t count =
+        static_cast<std::int32_t>((std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) |
+                                  (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]});
+    counts_fit = counts_fit && count >= 0 &&
+                 static_cast<std::size_t>(count) <= event.data.size() / field.element_bytes;
+  }
   try {
-    decoded = msg.decode(event.data.data(), 0, size);
+    if (counts_fit) decoded = msg.decode(event.data.data(), 0, size);
   } catch (const std::exception&) {
-    decoded = -1;  // std::length_error, std::bad_alloc: a length field read from corrupt bytes
+    decoded = -1;  // std::length_error: a string length read from corrupt bytes
   }
   if (decoded != size) {
     throw LogError(log.path + ": an event on " + event.channel + " at utime " +
