@@ -19,7 +19,7 @@ def _assert_one_line(result, *words):
 
 
 def test_every_harness_has_a_seed_corpus_and_a_crash_folder():
-    assert {"urdf", "mesh", "lcm_log"} <= set(NAMES)
+    assert {"urdf", "mesh", "lcm_log", "config"} <= set(NAMES)
     for name in NAMES:
         assert os.listdir(os.path.join(ROOT, "tests", "fuzz", "corpus", name)), name
         assert os.path.isdir(os.path.join(ROOT, "tests", "fuzz", "crashes", name)), name
