@@ -94,13 +94,17 @@ add_custom_target(naowalk_sanitize_tests)
 
 # naowalk_module_test(NAME SOURCES... [DEPS targets...] [LABELS labels...])
 # One Catch2 executable per module, registered with ctest as test_<name>, part of the sanitizer
-# run.
+# run. Test cases tagged [slow] (minutes under the sanitizers, no code path of their own) are
+# left out of the sanitizer run.
+if(NAOWALK_SANITIZE)
+  set(NAOWALK_TEST_FILTER "~[slow]")
+endif()
 function(naowalk_module_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(test_${name} ${ARG_SOURCES})
   target_compile_options(test_${name} PRIVATE ${NAOWALK_WARNINGS})
   target_link_libraries(test_${name} PRIVATE naowalk_catch_main ${ARG_DEPS})
-  add_test(NAME test_${name} COMMAND test_${name} --durations yes
+  add_test(NAME test_${name} COMMAND test_${name} --durations yes ${NAOWALK_TEST_FILTER}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(test_${name} PROPERTIES LABELS "${name};${ARG_LABELS};sanitize")
   add_dependencies(naowalk_sanitize_tests test_${name})

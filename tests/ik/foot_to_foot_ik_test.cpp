@@ -123,7 +123,8 @@ TEST_CASE("Newton-Raphson round trips", "[ik]") {
   REQUIRE(stats.non_finite == 0);
 }
 
-TEST_CASE("Gradient descent round trips", "[ik]") {
+// [slow]: 17 s here, five minutes under the sanitizers; its code paths are the other methods'.
+TEST_CASE("Gradient descent round trips", "[ik][slow]") {
   const RoundTripStats stats = RoundTrips(ni::IkMethod::kGradientDescent, ni::IkOptions{});
   // The paper's finding (§3.3.3): far slower than LM and NR; it still never produces NaN.
   REQUIRE(stats.successes > 0);
