@@ -51,8 +51,10 @@ TEST_CASE("Out-of-range parameters are rejected with name, range and value", "[l
   RequireRejected([](WalkParams& p) { p.ts = 300.5; }, "ts must be in [0.05, 300] s, got 300.5");
   RequireRejected([](WalkParams& p) { p.td = -0.1; }, "td must be in [0, 20] s, got -0.1");
   RequireRejected([](WalkParams& p) { p.td = 21; }, "td must be in [0, 20] s, got 21");
-  RequireRejected([](WalkParams& p) { p.zc = 0; }, "zc must be in (0, 1] m, got 0");
-  RequireRejected([](WalkParams& p) { p.zc = -0.3; }, "zc must be in (0, 1] m, got -0.3");
+  RequireRejected([](WalkParams& p) { p.zc = 0; }, "zc must be in [0.01, 1] m, got 0");
+  RequireRejected([](WalkParams& p) { p.zc = -0.3; }, "zc must be in [0.01, 1] m, got -0.3");
+  // Positive but tiny: sqrt(g / zc) would overflow in the plan (found by fuzzing).
+  RequireRejected([](WalkParams& p) { p.zc = 1e-310; }, "zc must be in [0.01, 1] m, got 1e-310");
   RequireRejected([](WalkParams& p) { p.sy = 0; }, "sy must be in (0, 0.5] m, got 0");
   RequireRejected([](WalkParams& p) { p.sx = -0.01; }, "sx must be in [0, 0.2] m, got -0.01");
   RequireRejected([](WalkParams& p) { p.zm = -0.01; }, "zm must be in [0, 0.2] m, got -0.01");
