@@ -241,6 +241,12 @@ void BulletWorld::Impl::BuildMultiBody() {
   }
 
   // Limits, motors and mimic couplings.
+  for (const std::string& name : options.compliant_couplings) {
+    const int j = model.FindJoint(name);
+    if (j < 0 || model.joints[static_cast<size_t>(j)].mimic_of < 0) {
+      throw InputError("compliant coupling: '" + name + "' is not a mimic joint of the model");
+    }
+  }
   motors.assign(model.joints.size(), nullptr);
   for (size_t j = 0; j < model.joints.size(); ++j) {
     const model::UrdfJoint& joint = model.joints[j];
@@ -250,10 +256,15 @@ void BulletWorld::Impl::BuildMultiBody() {
       constraints.push_back(std::make_unique<ActiveLimitConstraint>(
           body.get(), link, joint.lower, joint.upper, kHardConstraintImpulse));
     }
-    if (joint.mimic_of < 0 || options.compliant_mimic_couplings) {
+    const auto compliant = [this](const model::UrdfJoint& mimic) {
+      const auto& names = options.compliant_couplings;
+      return std::find(names.begin(), names.end(), mimic.name) != names.end();
+    };
+    if (joint.mimic_of < 0 || compliant(joint)) {
+      // The motor also drives the joints that mimic this one exactly.
       std::vector<std::pair<int, double>> coupled;
-      for (size_t k = 0; k < model.joints.size() && !options.compliant_mimic_couplings; ++k) {
-        if (model.joints[k].mimic_of == static_cast<int>(j)) {
+      for (size_t k = 0; k < model.joints.size(); ++k) {
+        if (model.joints[k].mimic_of == static_cast<int>(j) && !compliant(model.joints[k])) {
           coupled.emplace_back(bullet_link_of_joint[k], model.joints[k].mimic_multiplier);
         }
       }

@@ -1,5 +1,6 @@
 #include "naowalk/sim/nao_sim.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -29,6 +30,23 @@ int BodyAnchor(const model::UrdfModel& model, int link) {
   }
 }
 
+// The mimic joints that a leg drive reaches through a compliant branch of their own: the one-to-one
+// copies (multiplier 1, offset 0) of a leg joint, when the legs have drives (the NAO's
+// RHipYawPitch). Every other coupling stays exact.
+std::vector<int> DrivenMimics(const SimOptions& o, const model::UrdfModel& model) {
+  std::vector<int> driven;
+  if (!o.leg_actuators) return driven;
+  for (size_t j = 0; j < model.joints.size(); ++j) {
+    const model::UrdfJoint& joint = model.joints[j];
+    if (joint.mimic_of < 0 || joint.mimic_multiplier != 1.0 || joint.mimic_offset != 0.0) continue;
+    const std::string& master = model.joints[static_cast<size_t>(joint.mimic_of)].name;
+    if (std::find(kLegJointNames.begin(), kLegJointNames.end(), master) != kLegJointNames.end()) {
+      driven.push_back(static_cast<int>(j));
+    }
+  }
+  return driven;
+}
+
 WorldOptions ToWorldOptions(const SimOptions& o, const model::UrdfModel& model) {
   WorldOptions w;
   w.dt = o.dt;
@@ -42,7 +60,9 @@ WorldOptions ToWorldOptions(const SimOptions& o, const model::UrdfModel& model) 
   if (o.leg_actuators) {
     // The NAO's drives: HipYawPitch's one motor reaches each leg through its own compliant branch,
     // and every leg joint has its motor's friction.
-    w.compliant_mimic_couplings = true;
+    for (const int j : DrivenMimics(o, model)) {
+      w.compliant_couplings.push_back(model.joints[static_cast<size_t>(j)].name);
+    }
     for (int i = 0; i < kLegJointCount; ++i) {
       const ActuatorOptions& a = (*o.leg_actuators)[static_cast<size_t>(i % kJointsPerLeg)];
       w.joint_friction.push_back({std::string(kLegJointNames[static_cast<size_t>(i)]),
@@ -211,8 +231,8 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
     throw InputError("URDF " + model.source +
                      ": RHipYawPitch must be a <mimic> of LHipYawPitch (one motor)");
   }
-  if (options.leg_actuators) {
-    s.actuated_mimics.emplace_back(right_hyp, s.servo_of_joint[static_cast<size_t>(left_hyp)]);
+  for (const int j : DrivenMimics(options, model)) {
+    s.actuated_mimics.emplace_back(j, s.servo_of_joint[static_cast<size_t>(j)]);
   }
   for (int i = 0; i < kFsrCount; ++i) model.LinkIndex(kFsrNames[static_cast<size_t>(i)]);
   s.imu_link = model.LinkIndex("imu");

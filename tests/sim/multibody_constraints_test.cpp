@@ -139,7 +139,7 @@ TEST_CASE("mimic: a compliant coupling gives the mimic joint a motor of its own"
   const std::string mimic = "<mimic joint=\"pitch\" multiplier=\"1\" offset=\"0\"/>";
   const model::UrdfModel model = model::ParseUrdfModel(BlockWithArms(-3, 3, mimic), ".", "block");
   WorldOptions options;
-  options.compliant_mimic_couplings = true;
+  options.compliant_couplings = {"other_pitch"};
   BulletWorld world(model, options);
   const int arm = model.JointIndex("pitch");
   const int other = model.JointIndex("other_pitch");
@@ -153,6 +153,9 @@ TEST_CASE("mimic: a compliant coupling gives the mimic joint a motor of its own"
   }
   CHECK(world.JointPosition(arm) == Approx(0.0098).epsilon(0.02));
   CHECK(world.JointPosition(other) == Approx(0.0196).epsilon(0.02));
+  // Only a mimic joint can have a compliant coupling.
+  options.compliant_couplings = {"pitch"};
+  CHECK_THROWS_WITH(BulletWorld(model, options), Catch::Contains("'pitch' is not a mimic joint"));
 }
 
 TEST_CASE("friction: Coulomb holds a load below it (creeping) and lets a larger one fall",

@@ -7,8 +7,8 @@
 // shapes: box, cylinder, sphere, and meshes as assimp-loaded convex hulls; the robot collides with
 // the ground and, between the limbs named in self_collision_links, with itself. Revolute limits
 // are joint-limit constraint rows; a mimic joint is held to its master by an exact coupling row
-// (a hard coupling: one motor drives both) unless its coupling is compliant; independent joints
-// have a torque-limited motor each.
+// (a hard coupling: one motor drives both) unless its coupling is listed as compliant; independent
+// joints have a torque-limited motor each.
 
 #include <memory>
 #include <span>
@@ -51,10 +51,10 @@ struct WorldOptions {
   // the rest of the robot. Empty: no self-collision. A step with such a contact is solved by
   // Bullet's own solver.
   std::vector<std::string> self_collision_links;
-  // false: a mimic joint is held to its master by an exact row. true: the coupling is compliant,
-  // a mimic joint has a motor of its own, and the caller drives it as a second branch of the
-  // master's motor (a spring of its own to the same motor side).
-  bool compliant_mimic_couplings = false;
+  // Mimic joints whose coupling is compliant: each has a motor of its own, which the caller drives
+  // as a second branch of the master's motor (a spring of its own to the same motor side). Every
+  // other mimic joint is held to its master by an exact row.
+  std::vector<std::string> compliant_couplings;
   std::vector<JointFriction> joint_friction;  // movable joints, each at most once
 };
 
