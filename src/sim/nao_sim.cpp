@@ -94,6 +94,9 @@ struct NaoSim::Impl {
   std::vector<std::pair<int, int>> actuated_mimics;
   LegAngles encoders = LegAngles::Zero();       // leg angles the boards read last (with actuators)
   std::array<int, kLegJointCount> leg_joint{};  // LegAngles index -> model joint
+  // LegAngles index -> the joint its encoder reads: a coupled pair has one sensor, on the master's
+  // joint (the NAO reports one HipYawPitch angle for both legs).
+  std::array<int, kLegJointCount> encoder_joint{};
   int torso_link = 0;
   int imu_link = -1;
   std::array<int, 2> sole_link{};
@@ -213,7 +216,10 @@ NaoSim::NaoSim(const SimOptions& options) : options_(options) {
     if (master >= 0) s.servo_of_joint[j] = s.servo_of_joint[static_cast<size_t>(master)];
   }
   for (int i = 0; i < kLegJointCount; ++i) {
-    s.leg_joint[static_cast<size_t>(i)] = model.JointIndex(kLegJointNames[static_cast<size_t>(i)]);
+    const int joint = model.JointIndex(kLegJointNames[static_cast<size_t>(i)]);
+    const int master = model.joints[static_cast<size_t>(joint)].mimic_of;
+    s.leg_joint[static_cast<size_t>(i)] = joint;
+    s.encoder_joint[static_cast<size_t>(i)] = master >= 0 ? master : joint;
   }
   s.actuators.resize(s.servos.size());
   if (options.leg_actuators) {
@@ -317,15 +323,13 @@ void NaoSim::Advance(double seconds) {
           s.servos[static_cast<size_t>(servo)].Stiffness());
       s.world.SetJointMotor(joint, c.position, c.velocity, c.stiffness, c.damping, c.max_torque);
     }
-    // The boards read their encoders when they update; a coupled pair has one sensor, on the
-    // master's joint (the NAO reports one HipYawPitch angle for both legs).
+    // The boards read their encoders when they update.
     for (int i = 0; i < kLegJointCount; ++i) {
       const int joint = s.leg_joint[static_cast<size_t>(i)];
       const auto& actuator =
           s.actuators[static_cast<size_t>(s.servo_of_joint[static_cast<size_t>(joint)])];
-      const int master = s.model.joints[static_cast<size_t>(joint)].mimic_of;
       if (actuator && actuator->BoardUpdated()) {
-        s.encoders[i] = s.world.JointPosition(master >= 0 ? master : joint);
+        s.encoders[i] = s.world.JointPosition(s.encoder_joint[static_cast<size_t>(i)]);
       }
     }
     s.world.Step();

@@ -8,8 +8,6 @@
 //  - Hysteresis h: the reading lags the force through a play of width h x F around it, so the
 //    unloading reading is up to h x F above the loading one at the same force.
 
-#include <array>
-
 #include "naowalk/common/nao_layout.hpp"
 
 namespace naowalk::sim {
@@ -33,7 +31,6 @@ class FsrTransfer {
   explicit FsrTransfer(const FsrTransferOptions& options);
   // The 8 readings for the 8 pad forces (N, >= 0); the play remembers the last readings.
   FsrForces Read(const FsrForces& force);
-  void Reset() { last_ = FsrForces::Zero(); }
 
  private:
   FsrTransferOptions options_;
