@@ -27,6 +27,18 @@ def run_tool(name, *args, timeout=1800):
                           capture_output=True, text=True, timeout=timeout)
 
 
+def assert_refused(result, tool, *words):
+    """A tools/<tool> run that refused its arguments: exit 2, nothing on stdout, no traceback, one
+    stderr line "tools/<tool>: ..." holding every one of words."""
+    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
+    assert result.stdout == ""
+    assert "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("tools/%s: " % tool), result.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
 @pytest.fixture(scope="session")
 def synthetic_log(tmp_path_factory):
     """(path, truth) of the synthetic walk log (tests/tools/synthetic_walk.py)."""

@@ -5,19 +5,10 @@ import os
 import re
 import subprocess
 
-from conftest import BUILD, ROOT, run_tool
+from conftest import BUILD, ROOT, assert_refused, run_tool
 
 NAMES = sorted(os.path.basename(path)[:-len("_bench.cpp")]
                for path in glob.glob(os.path.join(ROOT, "tests", "bench", "*_bench.cpp")))
-
-
-def _assert_one_line(result, *words):
-    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
-    assert result.stdout == ""
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("tools/bench: "), result.stderr
-    for word in words:
-        assert word in lines[0], lines[0]
 
 
 def _labels(text):
@@ -30,14 +21,14 @@ def _labels(text):
 def test_an_unknown_name_gives_one_line_naming_it_and_the_valid_names():
     assert "lipm" in NAMES and "sim" in NAMES
     result = run_tool("bench", "nosuch", timeout=60)
-    _assert_one_line(result, "nosuch", *NAMES)
-    _assert_one_line(run_tool("bench", "lipm", "nosuch", timeout=60), "nosuch")
+    assert_refused(result, "bench", "nosuch", *NAMES)
+    assert_refused(run_tool("bench", "lipm", "nosuch", timeout=60), "bench", "nosuch")
 
 
 def test_flags_go_after_dashdash_to_a_single_name():
-    _assert_one_line(run_tool("bench", "--steps", "3", timeout=60), "--steps", "--")
-    _assert_one_line(run_tool("bench", "lipm", "sim", "--", "--steps", "3", timeout=60), "single")
-    _assert_one_line(run_tool("bench", "--", "--steps", "3", timeout=60), "single")
+    assert_refused(run_tool("bench", "--steps", "3", timeout=60), "bench", "--steps", "--")
+    assert_refused(run_tool("bench", "lipm", "sim", "--", "--steps", "3", timeout=60), "bench", "single")
+    assert_refused(run_tool("bench", "--", "--steps", "3", timeout=60), "bench", "single")
 
 
 def test_lipm_runs_under_the_machine_line_and_its_header():

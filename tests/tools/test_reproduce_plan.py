@@ -4,7 +4,7 @@ import types
 
 import pytest
 
-from conftest import run_tool
+from conftest import assert_refused, run_tool
 from naowalk_tools import experiments, reproduce
 from naowalk_tools.errors import ToolError
 
@@ -134,18 +134,9 @@ def test_robot_walk_flag_is_refused_and_robot_file_passes_to_nao_only():
     assert reproduce.robot_walk_flags("ideal", ["--robot-file=my.toml", "--sx", "0.03"]) == ["--sx", "0.03"]
 
 
-def _assert_one_line(result, *words):
-    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
-    assert "Traceback" not in result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("tools/reproduce: "), result.stderr
-    for word in words:
-        assert word in lines[0], lines[0]
-
-
 def test_bad_robots_give_one_clear_line(tmp_path):
-    _assert_one_line(run_tool("reproduce", "--robots", "nao,bogus", "--out", tmp_path), "--robots", "bogus")
-    _assert_one_line(run_tool("reproduce", "--robot", "ideal", "--out", tmp_path), "--robot ", "--robots")
+    assert_refused(run_tool("reproduce", "--robots", "nao,bogus", "--out", tmp_path), "reproduce", "--robots", "bogus")
+    assert_refused(run_tool("reproduce", "--robot", "ideal", "--out", tmp_path), "reproduce", "--robot ", "--robots")
     assert not (tmp_path / "runs").exists()
 
 

@@ -1,18 +1,9 @@
 """tools/sweep's argument checks (no walk needed: they come before any walk runs)."""
 import pytest
 
-from conftest import run_tool
+from conftest import assert_refused, run_tool
 from naowalk_tools import sweep
 from naowalk_tools.errors import ToolError
-
-
-def _assert_one_line(result, *words):
-    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
-    assert "Traceback" not in result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("tools/sweep: "), result.stderr
-    for word in words:
-        assert word in lines[0], lines[0]
 
 
 def test_param_parsing():
@@ -26,11 +17,11 @@ def test_param_parsing():
 
 
 def test_bad_arguments_give_one_clear_line(tmp_path):
-    _assert_one_line(run_tool("sweep", "--param", "sx", "--out", tmp_path), "NAME=v1,v2")
-    _assert_one_line(run_tool("sweep", "--param", "sx=0.03,0.04", "--log", "x.lcmlog", "--out", tmp_path), "--log")
-    _assert_one_line(run_tool("sweep", "--param", "sx=0.03,0.04", "--sx", "0.02", "--out", tmp_path), "--sx")
+    assert_refused(run_tool("sweep", "--param", "sx", "--out", tmp_path), "sweep", "NAME=v1,v2")
+    assert_refused(run_tool("sweep", "--param", "sx=0.03,0.04", "--log", "x.lcmlog", "--out", tmp_path), "sweep", "--log")
+    assert_refused(run_tool("sweep", "--param", "sx=0.03,0.04", "--sx", "0.02", "--out", tmp_path), "sweep", "--sx")
 
 
 def test_an_executable_without_walk_gives_one_clear_line(tmp_path):
-    _assert_one_line(run_tool("sweep", "--param", "sx=0.03,0.04", "--naowalk", "/bin/false", "--out", tmp_path),
+    assert_refused(run_tool("sweep", "--param", "sx=0.03,0.04", "--naowalk", "/bin/false", "--out", tmp_path), "sweep",
                      "/bin/false", "walk")

@@ -31,6 +31,10 @@ FLOOR = ("At the support exchanges the nao model's support foot rolls onto its o
          "0, measured and true, in all of them and cannot rank them. The robot comes back from the rim in "
          "every setting: it does not fall.")
 
+# The step length along the foot against a margin set sideways.
+SX = ("The measured means tie: the margin is set by the sideways distance to the support foot's outer edge "
+      "and by the double-support rim contacts, which sx barely changes. The true means grow with sx.")
+
 MECHANISMS = {
     "1 mm gives an implausibly large margin spike":
         "With reference angles (the paper's choice and the standard walk's) the moving foot's sensor heights "
@@ -53,12 +57,8 @@ MECHANISMS = {
         "the CoP follows the same path at each of these step times, and no part of the robot model depends "
         "on the step time at these speeds. The real NAO's instability at the start of the last 9 s step is "
         "not reproduced.",
-    "sx 4.5 cm gives the lowest margin":
-        "The measured means tie: the margin is set by the sideways distance to the support foot's outer edge "
-        "and by the double-support rim contacts, which sx barely changes. The true means even grow with sx.",
-    "sx 3.5 cm is the most stable overall":
-        "The measured means tie: the margin is set by the sideways distance to the support foot's outer edge "
-        "and by the double-support rim contacts, which sx barely changes. The true means grow with sx.",
+    "sx 4.5 cm gives the lowest margin": SX,
+    "sx 3.5 cm is the most stable overall": SX,
     "Most to least stable: sy 5 cm, 5.5 cm, 6 cm": RIM,
     "Below 14 mm the NAO fell during almost every step (here 12 mm)":
         "The simulated NAO walks at y_off 12 mm: its true CoP reaches the support foot's outer rim at the "
