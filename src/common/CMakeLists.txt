@@ -1,1 +1,1 @@
-naowalk_module(common SOURCES error.cpp PUBLIC Eigen3::Eigen)
+naowalk_module(common SOURCES error.cpp sandbox.cpp PUBLIC Eigen3::Eigen)

@@ -1,5 +1,6 @@
 # LCM message types (lcmtypes/naowalk/*.lcm) generated at build time by lcm-gen, never committed:
-#   C++ headers   -> build/lcmtypes/include/naowalk/*.hpp  (target naowalk_lcmtypes, via naowalk_lcm_io)
+#   C++ headers   -> build/lcmtypes/include/naowalk/*.hpp  (target naowalk_lcmtypes, via naowalk_lcm_io),
+#                    their string decoders hardened by harden_decoders.cmake
 #   Python        -> build/python/naowalk/                  (target naowalk_lcmtypes_python, for tools/)
 #   Java jar      -> build/lcmtypes/naowalk_lcmtypes.jar    (target naowalk_lcmtypes_jar, for lcm-spy)
 # Each output is regenerated when a .lcm file changes.
@@ -39,8 +40,9 @@ add_custom_command(
   OUTPUT ${cpp_headers}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${NAOWALK_LCMTYPES_CPP_DIR}
   COMMAND ${LCM_GEN} --cpp --cpp-std=c++11 --cpp-hpath ${NAOWALK_LCMTYPES_CPP_DIR} ${NAOWALK_LCM_FILES}
-  DEPENDS ${NAOWALK_LCM_FILES}
-  COMMENT "lcm-gen: C++ headers of the naowalk LCM types"
+  COMMAND ${CMAKE_COMMAND} "-DHEADERS=${cpp_headers}" -P ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake
+  DEPENDS ${NAOWALK_LCM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/harden_decoders.cmake
+  COMMENT "lcm-gen: C++ headers of the naowalk LCM types, string lengths checked"
   VERBATIM)
 add_custom_command(
   OUTPUT ${python_modules}

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <filesystem>
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/common/sandbox.hpp"
 
 namespace naowalk::model {
 
@@ -54,6 +56,59 @@ void AddNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& X_
   }
 }
 
+// The mesh as assimp reads it; runs in the sandbox's child. aiProcess_ValidateDataStructure
+// refuses a scene whose meshes or faces point at elements it does not have.
+TriangleMesh ImportMesh(const std::string& path, const Vec3& scale) {
+  Assimp::Importer importer;
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_GenSmoothNormals | aiProcess_ValidateDataStructure);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
+  }
+  TriangleMesh mesh;
+  AddNode(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), scale, mesh);
+  if (mesh.triangles.empty()) {
+    throw InputError("mesh file '" + path + "' holds no triangles");
+  }
+  return mesh;
+}
+
+// The mesh as bytes through the sandbox's pipe: the two counts, then the three arrays.
+template <class T>
+void Append(std::string& bytes, const T* data, std::size_t count) {
+  bytes.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+std::string Encode(const TriangleMesh& mesh) {
+  std::string bytes;
+  const std::size_t counts[2] = {mesh.vertices.size(), mesh.triangles.size()};
+  Append(bytes, counts, 2);
+  Append(bytes, mesh.vertices.data(), mesh.vertices.size());
+  Append(bytes, mesh.normals.data(), mesh.normals.size());
+  Append(bytes, mesh.triangles.data(), mesh.triangles.size());
+  return bytes;
+}
+
+TriangleMesh Decode(const std::string& bytes) {
+  std::size_t counts[2];
+  NAOWALK_INVARIANT(bytes.size() >= sizeof counts, "a mesh from the sandbox has its counts");
+  std::memcpy(counts, bytes.data(), sizeof counts);
+  const std::size_t vertex_bytes = counts[0] * sizeof(Vec3);
+  const std::size_t triangle_bytes = counts[1] * sizeof(std::array<int, 3>);
+  NAOWALK_INVARIANT(bytes.size() == sizeof counts + 2 * vertex_bytes + triangle_bytes,
+                    "a mesh from the sandbox has the size its counts give");
+  TriangleMesh mesh;
+  mesh.vertices.resize(counts[0]);
+  mesh.normals.resize(counts[0]);
+  mesh.triangles.resize(counts[1]);
+  const char* p = bytes.data() + sizeof counts;
+  std::memcpy(static_cast<void*>(mesh.vertices.data()), p, vertex_bytes);
+  std::memcpy(static_cast<void*>(mesh.normals.data()), p + vertex_bytes, vertex_bytes);
+  std::memcpy(static_cast<void*>(mesh.triangles.data()), p + 2 * vertex_bytes, triangle_bytes);
+  return mesh;
+}
+
 }  // namespace
 
 TriangleMesh LoadMesh(const std::string& path, const Vec3& scale) {
@@ -65,18 +120,18 @@ TriangleMesh LoadMesh(const std::string& path, const Vec3& scale) {
   if (extension != ".stl" && extension != ".dae" && extension != ".obj") {
     throw InputError("mesh file '" + path + "' is not STL (.stl), Collada (.dae) or OBJ (.obj)");
   }
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw InputError("mesh file '" + path + "' cannot be read: " + importer.GetErrorString());
+  // assimp runs in a child process: on malformed files its importers have crashed (Collada) and
+  // asked for gigabytes (a Collada index list), which must not take naowalk down.
+  const SandboxResult result = RunSandboxed([&] { return Encode(ImportMesh(path, scale)); });
+  switch (result.outcome) {
+    case SandboxOutcome::kReturned:
+      return Decode(result.bytes);
+    case SandboxOutcome::kThrew:
+      throw InputError(result.failure);
+    case SandboxOutcome::kAborted:
+      break;
   }
-  TriangleMesh mesh;
-  AddNode(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), scale, mesh);
-  if (mesh.triangles.empty()) {
-    throw InputError("mesh file '" + path + "' holds no triangles");
-  }
-  return mesh;
+  throw InputError("mesh file '" + path + "' cannot be read: assimp " + result.failure);
 }
 
 }  // namespace naowalk::model

@@ -1,11 +1,14 @@
 #include "naowalk/lcm_io/log_reader.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <fstream>
 #include <string>
 
 #include "naowalk/lcm_io/log_file_publisher.hpp"
 #include "naowalk/lcm_io/memory_publisher.hpp"
+#include "naowalk/walk_params_t.hpp"
 #include "sample_walk_log.hpp"
 #include "temp_dir.hpp"
 
@@ -201,4 +204,33 @@ TEST_CASE("An array count larger than the event is refused before it is allocate
   REQUIRE_THROWS_WITH(naowalk::lcm_io::Decode<naowalk::stability_t>(log, log.events[0]),
                       Catch::Contains("huge.lcmlog") && Catch::Contains("stability_t"));
   CHECK(peak_kb() - before < 100 * 1024);  // refused before the generated decoder allocates
+}
+
+TEST_CASE("A string length below 1 is refused by the decoder (fuzzing)", "[lcm_io]") {
+  naowalk::walk_params_t params{};
+  params.ik_method = "lm-marker";
+  naowalk::lcm_io::Event event;
+  event.channel = "NAOWALK_PARAMS";
+  event.data.resize(static_cast<std::size_t>(params.getEncodedSize()));
+  params.encode(event.data.data(), 0, static_cast<int>(event.data.size()));
+  const std::string marker = params.ik_method;
+  const auto text = std::search(event.data.begin(), event.data.end(), marker.begin(), marker.end());
+  REQUIRE(text != event.data.end());
+  const std::size_t at = static_cast<std::size_t>(text - event.data.begin()) - 4;  // its length
+  REQUIRE(event.data[at + 3] == marker.size() + 1);                                // and the NUL
+  naowalk::lcm_io::LogContents log;
+  log.path = "strings.lcmlog";
+  log.events.push_back(event);
+  REQUIRE(naowalk::lcm_io::Decode<naowalk::walk_params_t>(log, log.events[0]).ik_method == marker);
+  // 0 took length - 1 = SIZE_MAX characters (std::length_error); INT_MIN and -1 overflowed into
+  // reads far past the event.
+  for (const std::uint32_t length : {0x00000000u, 0x80000000u, 0xffffffffu}) {
+    CAPTURE(length);
+    for (int b = 0; b < 4; ++b) {
+      log.events[0].data[at + static_cast<std::size_t>(b)] =
+          static_cast<std::uint8_t>(length >> (24 - 8 * b));
+    }
+    REQUIRE_THROWS_WITH(naowalk::lcm_io::Decode<naowalk::walk_params_t>(log, log.events[0]),
+                        Catch::Contains("strings.lcmlog") && Catch::Contains("walk_params_t"));
+  }
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "naowalk/common/error.hpp"
 #include "stl_box.hpp"
@@ -63,6 +64,40 @@ TEST_CASE("only STL, Collada and OBJ files are read (found by fuzzing)", "[model
                           "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
   CHECK(LoadMesh(upper.string()).triangles.size() == 1);
   std::filesystem::remove(upper);
+}
+
+TEST_CASE("a mesh file assimp asks gigabytes for is refused, in a child process (fuzzing)",
+          "[model]") {
+  // Two triangles with a corrupt index list: assimp's Collada importer asked for 3 GB on it.
+  const auto dae = std::filesystem::temp_directory_path() / "naowalk_mesh_loader_greedy.dae";
+  std::ofstream(dae)
+      << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+         "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+         "<library_geometries><geometry id=\"tri\" name=\"tri\"><mesh>\n"
+         "<source id=\"tri-pos\"><float_array id=\"tri-pos-array\" count=\"9\">0 0 0 1 0 0 0 1 0"
+         "</float_array><technique_common><accessor source=\"#tri-pos-array\" count=\"3\" "
+         "stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+         "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source>\n"
+         "<vertices id=\"tri-vtx\"><input semantic=\"POSITION\" source=\"#tri-pos\"/></vertices>\n"
+         "<triangles count=\"2\"><input semantic=\"VERTEX\" source=\"#tri-vtx\" offset=\"0\"/>"
+         "<p>0\xcb"
+         "1 2</p></triangles>\n"
+         "</mesh></geometry></library_geometries>\n"
+         "<library_visual_scenes><visual_scene id=\"scene\"><node id=\"n\">"
+         "<instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
+         "<scene><in\xcbstance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
+  const auto peak_kb = [] {  // this process's peak resident memory, kB
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line)) {
+      if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+    }
+    return 0L;
+  };
+  const long before = peak_kb();
+  CHECK_THROWS_WITH(LoadMesh(dae.string()), Catch::Contains(dae.string()));
+  CHECK(peak_kb() - before < 100 * 1024);
+  std::filesystem::remove(dae);
 }
 
 }  // namespace

@@ -47,8 +47,8 @@ LogContents ReadLog(const std::string& path, TruncatedTail tail = TruncatedTail:
 
 // Decodes one event as Msg (an lcm-gen C++ type). Throws LogError naming the log, the channel and
 // the type when the fingerprint or the size does not match, when an array count is negative or
-// larger than the event's bytes allow (count_fields.hpp), or when a corrupt string length makes
-// the generated decoder throw.
+// larger than the event's bytes allow (count_fields.hpp), or when a string length is below 1 or
+// larger than the bytes left.
 template <class Msg>
 Msg Decode(const LogContents& log, const Event& event) {
   Msg msg;
@@ -66,11 +66,8 @@ Msg Decode(const LogContents& log, const Event& event) {
     counts_fit = counts_fit && count >= 0 &&
                  static_cast<std::size_t>(count) <= event.data.size() / field.element_bytes;
   }
-  try {
-    if (counts_fit) decoded = msg.decode(event.data.data(), 0, size);
-  } catch (const std::exception&) {
-    decoded = -1;  // std::length_error: a string length read from corrupt bytes
-  }
+  // A string length below 1 is refused by the decoders themselves (harden_decoders.cmake).
+  if (counts_fit) decoded = msg.decode(event.data.data(), 0, size);
   if (decoded != size) {
     throw LogError(log.path + ": an event on " + event.channel + " at utime " +
                    std::to_string(event.utime) + " does not decode as " + Msg::getTypeName());
