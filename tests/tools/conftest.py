@@ -1,6 +1,7 @@
 """Shared fixtures of the tools' tests: paths of the checkout and build, a synthetic walk log
-written with the generated Python types, a helper to run the tools/ scripts as a user would, and
-the real `naowalk walk` (tests that need it skip, saying why, while build/naowalk has no walk)."""
+written with the generated Python types, a helper to run the tools/ scripts as a user would, the
+real `naowalk walk` (tests that need it skip, saying why, while build/naowalk has no walk) and a
+real Ray cluster of two one-CPU nodes on this machine (ray_cluster.py)."""
 import json
 import os
 import subprocess
@@ -15,6 +16,7 @@ for path in (os.path.join(ROOT, "tools"), os.path.join(BUILD, "python"), os.path
         sys.path.insert(0, path)
 
 import synthetic_walk  # noqa: E402  (needs the paths above)
+from ray_cluster import RayCluster  # noqa: E402
 
 NAOWALK = os.path.join(BUILD, "naowalk")
 
@@ -79,3 +81,11 @@ def short_walk(naowalk_walk, tmp_path_factory):
     assert walk.returncode in (0, 1), walk.stderr
     with open(out / "summary.json") as stream:
         return str(log), json.load(stream), walk.returncode
+
+
+@pytest.fixture(scope="session")
+def ray_cluster(naowalk_walk, tmp_path_factory):
+    """A Ray head and one worker node (one CPU each) on 127.0.0.1, stopped after the tests."""
+    cluster = RayCluster(BUILD, str(tmp_path_factory.mktemp("ray_cluster"))).start()
+    yield cluster
+    cluster.stop()

@@ -1,15 +1,18 @@
 """tools/reproduce [--out DIR] [--quick] [--steps N] [--figures 10,15,...] [--robots nao,ideal]
-[--jobs N] [--naowalk PATH] [WALK FLAGS]: runs the experiments of the paper's §4.3-4.5 (Figures
-10-24) in simulation and writes DIR/REPORT.md with every figure, a table of the paper's findings
-against what the simulation found, and the verdicts computed by the stated rules (experiments.py,
-verdicts.py).
+[--jobs N | --ray HOST:PORT|auto] [--timing-repeats N] [--naowalk PATH] [WALK FLAGS]: runs the
+experiments of the paper's §4.3-4.5 (Figures 10-24) in simulation and writes DIR/REPORT.md with
+every figure, a table of the paper's findings against what the simulation found, and the verdicts
+computed by the stated rules (experiments.py, verdicts.py).
 
 The whole experiment plan runs once per robot profile of --robots (naowalk walk --robot: nao, the
 NAO's sensor models; ideal, exact sensors), into DIR/runs/<robot>/<run>/, and the report puts the
 robots side by side. For each robot, first its standard walk (naowalk walk's defaults, seed 1)
 runs; its NAOWALK_PARAMS give the base parameters every other run of that robot changes. Runs of a
-robot with the same parameters are run once. Runs that measure controller time (Figures 20-21) run
-one at a time after the others. Other arguments are walk flags for every walk (e.g. --solver
+robot with the same parameters are run once. The walks run as local processes, or with --ray as
+tasks on a Ray cluster. Runs that measure controller time (Figures 20-21) run after the others,
+each alone (nothing else of the reproduction beside it; on Ray a task holding a whole node) and
+--timing-repeats times in rounds; a figure uses the repeat whose median cycle time is the median
+of its repeats. Other arguments are walk flags for every walk (e.g. --solver
 bullet --friction 0.5): the paper's experiments on another standard walk; --robot-file goes to the
 nao runs only (naowalk walk refuses it with --robot ideal)."""
 import argparse
@@ -19,11 +22,12 @@ import re
 import shlex
 import sys
 
-from . import analysis, causes, experiments, logreader, plots, runner, summaries, verdicts
+from . import analysis, causes, experiments, logreader, plots, ray_walks, runner, summaries, verdicts
 from .errors import ToolError, run_main
 
 PROGRAM = "tools/reproduce"
 QUICK_STEPS = 2
+TIMING_REPEATS = 3
 SEED = 1
 # naowalk walk's robot profiles, and what each simulates (the report's words).
 ROBOTS = {"nao": "the NAO's drives (latency, the identified joint response, drivetrain spring, backlash, friction, "
@@ -172,12 +176,21 @@ def parse_args(argv):
     parser.add_argument("--robots", default=DEFAULT_ROBOTS, metavar="ROBOT,...",
                         help="robot profiles to run every experiment with (naowalk walk --robot), side by side in "
                              "the report: %s (default %%(default)s)" % ", ".join(ROBOTS))
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                        help="walks run at the same time (default %(default)s); timing runs go one at a time")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="walks run at the same time as local processes (default: the number of cores, %d); "
+                             "timing runs go one at a time" % (os.cpu_count() or 1))
+    parser.add_argument("--ray", default=None, metavar="HOST:PORT|auto",
+                        help="run each walk as a task on this Ray cluster instead of local processes")
+    parser.add_argument("--timing-repeats", type=int, default=TIMING_REPEATS,
+                        help="times each timing run (Figures 20-21) is walked, alone (default %(default)s)")
     parser.add_argument("--naowalk", default=None, help="naowalk executable (default $NAOWALK_BIN, else build/naowalk)")
     args, walk_flags = parser.parse_known_args(argv)
-    if args.jobs < 1:
+    ray_walks.check_ray_flags(args.ray, args.jobs)
+    if args.jobs is not None and args.jobs < 1:
         raise ToolError("--jobs must be >= 1, got %d" % args.jobs)
+    args.jobs = args.jobs or os.cpu_count() or 1
+    if args.timing_repeats < 1:
+        raise ToolError("--timing-repeats must be >= 1, got %d" % args.timing_repeats)
     if args.steps is not None and args.steps < 1:
         raise ToolError("--steps must be >= 1, got %d" % args.steps)
     runner.check_walk_flags(walk_flags)
@@ -221,12 +234,13 @@ def _plot_figure(figure, runs, path, robot):
 class RobotRuns:
     """One robot profile's share of the reproduction: its walk flags, standard walk's log, figures
     and plan, its runs (run name -> RunData, in the order they ran), the runs of each figure
-    (number -> label -> RunData) and the plots drawn (figure number or "gt" -> bool)."""
+    (number -> label -> RunData), the plots drawn (figure number or "gt" -> bool) and every repeat
+    of its timing runs (run name -> [RunResult])."""
 
     def __init__(self, robot, walk_flags):
         self.robot, self.walk_flags = robot, walk_flags
         self.base_log, self.figures, self.plan = None, [], None
-        self.all_runs, self.runs_by_figure, self.plotted = {}, {}, {}
+        self.all_runs, self.runs_by_figure, self.plotted, self.timing_repeats = {}, {}, {}, {}
 
     @property
     def ground_truth_file(self):
@@ -422,6 +436,8 @@ def write_report(path, args, walk_flags, robots):
                 lines += ["![Figure %s, %s](%s)" % (figure.number, r.robot, r.figures[index].file(r.robot)), ""]
             else:
                 lines += ["(no plot: none of its runs left a log)", ""]
+            if figure.timing:
+                lines += [_repeats_line(r, figure), ""]
             lines += _runs_table(r.figures[index], runs, r.plan) + [""]
 
     lines += ["## Measured vs ground-truth margin (not in the paper)", "",
@@ -449,12 +465,49 @@ def write_report(path, args, walk_flags, robots):
         stream.write("\n".join(lines))
 
 
-def _run_all(naowalk, specs, runs_dir, jobs, label, results):
+def _run_all(naowalk, specs, runs_dir, executor, label, results):
     """Runs specs (named "<robot>/<run>") into runs_dir; results[robot][run] = RunResult."""
     if specs:
-        for result in runner.run_walks(naowalk, specs, runs_dir, jobs, label):
+        for result in runner.run_walks(naowalk, specs, runs_dir, executor, label):
             robot, name = result.spec.name.split("/", 1)
             results[robot][name] = result
+
+
+def _median_repeat(repeats):
+    """The repeat whose median cycle time (summary.json) is the median of the repeats' (the lower
+    middle one of an even count); the first repeat if none has a summary."""
+    timed = sorted((r for r in repeats if r.summary), key=lambda r: r.summary.get("cycle_us_median", 0.0))
+    return timed[(len(timed) - 1) // 2] if timed else repeats[0]
+
+
+def _run_timing(naowalk, specs, runs_dir, executor, repeats, results, robots):
+    """Runs every timing spec repeats times, each walk alone, in rounds (every run once per round,
+    so a slow spell of the machine falls on all of them alike) into <run>_repeatK; the median
+    repeat becomes results[robot][run], every repeat goes to the robot's timing_repeats."""
+    if not specs:
+        return
+    rounds = [runner.RunSpec("%s_repeat%d" % (spec.name, k), spec.flags) for k in range(1, repeats + 1)
+              for spec in specs]
+    label = PROGRAM + " (timing, each walk alone, %d repeats)" % repeats
+    by_robot = {r.robot: r for r in robots}
+    for result in runner.run_walks(naowalk, rounds, runs_dir, executor, label, alone=True):
+        robot, name = result.spec.name.rsplit("_repeat", 1)[0].split("/", 1)
+        by_robot[robot].timing_repeats.setdefault(name, []).append(result)
+    for r in robots:
+        for name, repeated in r.timing_repeats.items():
+            results[r.robot][name] = _median_repeat(repeated)
+
+
+def _repeats_line(r, figure):
+    """The report's line on the repeats of a timing figure's runs."""
+    parts = []
+    for label, _ in figure.runs:
+        repeated = r.timing_repeats.get(r.plan.labels[(figure.number, label)], [])
+        medians = ["%.1f" % x.summary["cycle_us_median"] if x.summary else x.outcome for x in repeated]
+        parts.append("%s %s us" % (label, ", ".join(medians)))
+    return ("Each run walked alone %d times (no other walk of the reproduction beside it); median cycle time of "
+            "every repeat: %s. The plot and the rules use each run's median repeat."
+            % (max((len(v) for v in r.timing_repeats.values()), default=0), "; ".join(parts)))
 
 
 def main(argv):
@@ -463,6 +516,7 @@ def main(argv):
     selected_numbers = [figure.number for figure in select_figures(experiments.figures({"ts": 1.0, "td": 1.0}),
                                                                    args.figures)]
     runner.require_walk(naowalk)
+    executor = ray_walks.pool_for(args.ray, args.jobs)
     steps = args.steps or (QUICK_STEPS if args.quick else None)
     runs_dir = os.path.join(args.out, "runs")
     robots = [RobotRuns(robot, robot_walk_flags(robot, walk_flags)) for robot in args.robots]
@@ -470,7 +524,7 @@ def main(argv):
     # The walk flags come last: they win over the tool's seed and steps for the standard walk.
     _run_all(naowalk, [runner.RunSpec("%s/baseline" % r.robot, ["--robot", r.robot, "--seed", str(SEED)]
                                       + (["--steps", str(steps)] if steps else []) + r.walk_flags) for r in robots],
-             runs_dir, args.jobs, PROGRAM + " (standard walks)", results)
+             runs_dir, executor, PROGRAM + " (standard walks)", results)
     for r in robots:
         baseline = results[r.robot]["baseline"]
         if not baseline.has_log:
@@ -487,9 +541,9 @@ def main(argv):
         r.plan = Plan(base, r.figures)
 
     _run_all(naowalk, [spec for r in robots for spec in r.plan.specs(False, r.walk_flags, r.robot)],
-             runs_dir, args.jobs, PROGRAM, results)
-    _run_all(naowalk, [spec for r in robots for spec in r.plan.specs(True, r.walk_flags, r.robot)],
-             runs_dir, 1, PROGRAM + " (timing, one at a time)", results)
+             runs_dir, executor, PROGRAM, results)
+    _run_timing(naowalk, [spec for r in robots for spec in r.plan.specs(True, r.walk_flags, r.robot)],
+                runs_dir, executor, args.timing_repeats, results, robots)
 
     csv_rows = []
     for r in robots:

@@ -1,12 +1,15 @@
 """Runs `naowalk walk` several times in parallel, one folder per run, with a plain-text progress
-bar on stderr.
+bar on stderr, on an executor: the local process pool (LocalPool, the default) or a Ray cluster
+(ray_walks.RayPool).
 
 Each run gets RUN_DIR/walk.lcmlog (--log), RUN_DIR/summary.json (--out RUN_DIR), its stdout and
-stderr in RUN_DIR/stdout.txt and stderr.txt, and the exact command in RUN_DIR/command.txt."""
+stderr in RUN_DIR/stdout.txt and stderr.txt, the exact command in RUN_DIR/command.txt and where and
+when it ran in RUN_DIR/run.json (node, started, finished: epoch s)."""
 import concurrent.futures
 import json
 import os
 import shlex
+import socket
 import subprocess
 import sys
 import threading
@@ -63,23 +66,33 @@ def check_walk_flags(flags):
 
 
 class RunSpec:
-    """One walk to run: name (the run's folder name) and its walk flags."""
+    """One walk to run: name (the run's folder name), its walk flags, config (the text of a TOML
+    file passed with --config before the flags, or None) and keep_log (False: a Ray worker sends
+    back no log, only the summary)."""
 
-    def __init__(self, name, flags):
+    def __init__(self, name, flags, config=None, keep_log=True):
         self.name = name
         self.flags = list(flags)
+        self.config = config
+        self.keep_log = keep_log
 
 
 class RunResult:
-    """A finished run: exit code, outcome ("walked", "fell", "diverged", "bad input" or
-    "crashed (exit N)"), summary (summary.json as a dict, or None), paths, the last stderr line
-    (for a divergence, its reason), wall time in s."""
+    """A finished run: exit code (None if the walk never ended by itself), outcome ("walked",
+    "fell", "diverged", "bad input", "crashed (exit N)", or failure's outcome: "hung", "lost"),
+    summary (summary.json as a dict, or None), paths, the last stderr line (for a divergence, its
+    reason; for a failure, what happened), wall time in s. failure: (outcome, error) of a walk that
+    hung past its timeout or whose worker died."""
 
-    def __init__(self, spec, run_dir, exit_code, wall_s):
+    def __init__(self, spec, run_dir, exit_code, wall_s, failure=None):
         self.spec = spec
         self.run_dir = run_dir
         self.exit_code = exit_code
         self.wall_s = wall_s
+        if failure is not None:
+            self.outcome, self.error, self.summary = failure[0], failure[1], None
+            self.log_path = os.path.join(run_dir, "walk.lcmlog")
+            return
         self.outcome = OUTCOMES.get(exit_code, "crashed (exit %d)" % exit_code)
         self.log_path = os.path.join(run_dir, "walk.lcmlog")
         summary_path = os.path.join(run_dir, "summary.json")
@@ -97,6 +110,34 @@ class RunResult:
     def has_log(self):
         """True if the run walked or fell and left its log."""
         return self.exit_code in (0, 1) and os.path.isfile(self.log_path)
+
+    @property
+    def failed(self):
+        """True if the walk did not run to a walk or a fall: refused, crashed, hung or lost."""
+        return self.exit_code not in (0, 1)
+
+
+def write_run_record(run_dir, node, started, finished):
+    """RUN_DIR/run.json: the host a run ran on and its start and end (epoch s)."""
+    with open(os.path.join(run_dir, "run.json"), "w") as stream:
+        json.dump({"node": node, "started": started, "finished": finished}, stream)
+        stream.write("\n")
+
+
+def read_run_record(run_dir):
+    """RUN_DIR/run.json as a dict (node, started, finished)."""
+    with open(os.path.join(run_dir, "run.json")) as stream:
+        return json.load(stream)
+
+
+def prepare_run_dir(out_dir, spec):
+    """out_dir/spec.name, created, without a previous run's summary and log; returns its path."""
+    run_dir = os.path.join(out_dir, spec.name)
+    os.makedirs(run_dir, exist_ok=True)
+    for stale in ("summary.json", "walk.lcmlog", "run.json"):
+        if os.path.exists(os.path.join(run_dir, stale)):
+            os.remove(os.path.join(run_dir, stale))
+    return run_dir
 
 
 class Progress:
@@ -121,36 +162,54 @@ class Progress:
 
 
 def run_one(naowalk, spec, out_dir):
-    """Runs one walk into out_dir/spec.name; returns its RunResult."""
-    run_dir = os.path.join(out_dir, spec.name)
-    os.makedirs(run_dir, exist_ok=True)
-    for stale in ("summary.json", "walk.lcmlog"):
-        if os.path.exists(os.path.join(run_dir, stale)):
-            os.remove(os.path.join(run_dir, stale))
-    command = [naowalk, "walk", *spec.flags, "--log", os.path.join(run_dir, "walk.lcmlog"),
+    """Runs one walk into out_dir/spec.name as a local process; returns its RunResult."""
+    run_dir = prepare_run_dir(out_dir, spec)
+    config = []
+    if spec.config is not None:
+        config = ["--config", os.path.join(run_dir, "walk.toml")]
+        with open(config[1], "w") as stream:
+            stream.write(spec.config)
+    command = [naowalk, "walk", *config, *spec.flags, "--log", os.path.join(run_dir, "walk.lcmlog"),
                "--out", run_dir, "--quiet"]
     with open(os.path.join(run_dir, "command.txt"), "w") as stream:
         stream.write(shlex.join(command) + "\n")
-    start = time.monotonic()
+    started, start = time.time(), time.monotonic()
     with open(os.path.join(run_dir, "stdout.txt"), "w") as out, \
             open(os.path.join(run_dir, "stderr.txt"), "w") as err:
         code = subprocess.run(command, stdout=out, stderr=err, stdin=subprocess.DEVNULL).returncode
+    write_run_record(run_dir, socket.gethostname(), started, time.time())
     return RunResult(spec, run_dir, code, time.monotonic() - start)
 
 
-def run_walks(naowalk, specs, out_dir, jobs, label):
-    """Runs every spec (jobs at a time) into out_dir/<name>/; returns the results in spec order."""
+class LocalPool:
+    """The default executor: walks as processes of this machine, jobs at a time."""
+
+    def __init__(self, jobs):
+        self.jobs = max(1, jobs)
+
+    def describe(self, alone):
+        return "one at a time" if alone else "%d at a time" % self.jobs
+
+    def run(self, naowalk, specs, out_dir, alone=False):
+        """Yields the RunResult of every spec as it finishes; alone: one walk at a time."""
+        with concurrent.futures.ThreadPoolExecutor(max_workers=1 if alone else self.jobs) as pool:
+            futures = [pool.submit(run_one, naowalk, spec, out_dir) for spec in specs]
+            for future in concurrent.futures.as_completed(futures):
+                yield future.result()
+
+
+def run_walks(naowalk, specs, out_dir, executor, label, alone=False):
+    """Runs every spec on executor (LocalPool or ray_walks.RayPool) into out_dir/<name>/; alone:
+    one walk at a time with nothing else of ours beside it (for timing). Returns the results in
+    spec order."""
     names = [spec.name for spec in specs]
     if len(set(names)) != len(names):
         raise ValueError("run names must be unique: %s" % names)
     progress = Progress(label, len(specs))
-    print("%s: %d runs, %d at a time, into %s" % (label, len(specs), jobs, out_dir), file=sys.stderr,
+    print("%s: %d runs, %s, into %s" % (label, len(specs), executor.describe(alone), out_dir), file=sys.stderr,
           flush=True)
     results = {}
-    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        futures = {pool.submit(run_one, naowalk, spec, out_dir): spec.name for spec in specs}
-        for future in concurrent.futures.as_completed(futures):
-            result = future.result()
-            results[futures[future]] = result
-            progress.finished(result)
+    for result in executor.run(naowalk, specs, out_dir, alone):
+        results[result.spec.name] = result
+        progress.finished(result)
     return [results[name] for name in names]

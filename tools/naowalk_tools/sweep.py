@@ -1,5 +1,6 @@
-"""tools/sweep --param NAME=v1,v2,... [--out DIR] [--jobs N] [--naowalk PATH]
-[--normalized-time] [walk flags...]: one `naowalk walk` per value, in parallel, then
+"""tools/sweep --param NAME=v1,v2,... [--out DIR] [--jobs N | --ray ADDRESS] [--naowalk PATH]
+[--normalized-time] [walk flags...]: one `naowalk walk` per value, in parallel (local processes,
+or Ray tasks on the cluster at --ray HOST:PORT or auto), then
 DIR/sweep.csv (one row per value: outcome, summary.json, margin statistics from the log) and
 DIR/margin.png (the measured and ground-truth margins of every value overlaid, as in the paper's
 Figures 13-19).
@@ -12,7 +13,7 @@ import argparse
 import os
 import re
 
-from . import plots, runner, summaries
+from . import plots, ray_walks, runner, summaries
 from .errors import ToolError, run_main
 
 PROGRAM = "tools/sweep"
@@ -63,15 +64,20 @@ def parse_args(argv):
     parser.add_argument("--param", required=True, metavar="NAME=v1,v2,...",
                         help="walk flag to vary (sx, sy, ts, td, zc, zm, y-off, ik, z-eps, ...) and its values")
     parser.add_argument("--out", default=None, help="output folder (default out/sweep-NAME)")
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
-                        help="walks run at the same time (default: the number of cores, %(default)s)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="walks run at the same time as local processes (default: the number of cores, %d)"
+                             % (os.cpu_count() or 1))
+    parser.add_argument("--ray", default=None, metavar="HOST:PORT|auto",
+                        help="run each walk as a task on this Ray cluster instead of local processes")
     parser.add_argument("--naowalk", default=None,
                         help="naowalk executable (default $NAOWALK_BIN, else build/naowalk)")
     parser.add_argument("--normalized-time", action="store_true",
                         help="plot against time since the first step / (ts + td) (paper Figure 14)")
     args, walk_flags = parser.parse_known_args(argv)
-    if args.jobs < 1:
+    ray_walks.check_ray_flags(args.ray, args.jobs)
+    if args.jobs is not None and args.jobs < 1:
         raise ToolError("--jobs must be >= 1, got %d" % args.jobs)
+    args.jobs = args.jobs or os.cpu_count() or 1
     return args, walk_flags
 
 
@@ -87,7 +93,7 @@ def main(argv):
     out = args.out or os.path.join("out", "sweep-" + name)
     runs_dir = os.path.join(out, "runs")
     specs = [runner.RunSpec(run_name(name, value), value_flags(name, value) + walk_flags) for value in values]
-    results = runner.run_walks(naowalk, specs, runs_dir, args.jobs, PROGRAM)
+    results = runner.run_walks(naowalk, specs, runs_dir, ray_walks.pool_for(args.ray, args.jobs), PROGRAM)
 
     if all(result.exit_code == 2 for result in results):
         raise ToolError("every walk was rejected, e.g. %s=%s: %s" % (name, values[0], results[0].error))
