@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tools/spy on a virtual display (Xvfb): lcm-spy starts with the naowalk type jar and finds its 4
+# tools/spy on a virtual display (Xvfb): lcm-spy starts with the naowalk type jar and finds its 5
 # types, and --log replays the log into the URL at simulated speed (an lcm-logger on the same URL
 # records every event, spread over the log's simulated time span).
 # Usage: spy_test.sh ROOT BUILD LOG EVENTS SPAN_MS
@@ -30,11 +30,14 @@ pids+=("$logger_pid")
 NAOWALK_BUILD="$build" "$root/tools/spy" --url "$url" --log "$log" >"$work/spy.out" 2>&1 &
 spy_pid=$!
 pids+=("$spy_pid")
-for _ in $(seq 200); do
-  grep -q "replaying" "$work/spy.out" && break
+# lcm-spy scans its type jar while the replay starts: on a loaded machine it says what it found
+# seconds after tools/spy says "replaying", so both are waited for (30 s at most).
+for _ in $(seq 300); do
+  grep -q "replaying" "$work/spy.out" && grep -q "Found 5 LCM types" "$work/spy.out" && break
   kill -0 "$spy_pid" 2>/dev/null || fail "tools/spy exited early"
   sleep 0.1
 done
+grep -q "replaying" "$work/spy.out" || fail "tools/spy did not start the replay"
 grep -q "Found 5 LCM types" "$work/spy.out" || fail "lcm-spy did not find the 5 naowalk types"
 sleep "$(( span_ms / 1000 + 2 ))"  # the replay, plus a margin
 kill -0 "$spy_pid" 2>/dev/null || fail "tools/spy died during the replay"

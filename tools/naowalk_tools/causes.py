@@ -72,7 +72,7 @@ MECHANISMS = {
     "other hip joint a much smaller one":
         "In a straight walk the HipYawPitch command is constant, so its error is only its two branches' "
         "deflection under load. The other hip joint (HipRoll) sweeps about 48 degrees over a step cycle and "
-        "its measured angle lags its commands by about 80 ms (20 ms of them between a command and the next "
+        "its measured angle lags its commands by about 70 ms (20 ms of them between a command and the next "
         "reading), so the lag dominates its error. The paper's order needs a HipYawPitch coupling far softer "
         "than the model's drive estimate (one spring figure for every leg joint), or a hip joint that lags "
         "less.",
