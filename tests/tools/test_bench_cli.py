@@ -7,8 +7,9 @@ import subprocess
 
 from conftest import BUILD, ROOT, assert_refused, run_tool
 
-NAMES = sorted(os.path.basename(path)[:-len("_bench.cpp")]
-               for path in glob.glob(os.path.join(ROOT, "tests", "bench", "*_bench.cpp")))
+NAMES = sorted(re.sub(r"_bench\.(cpp|py)$", "", os.path.basename(path))
+               for pattern in ("*_bench.cpp", "*_bench.py")
+               for path in glob.glob(os.path.join(ROOT, "tests", "bench", pattern)))
 
 
 def _labels(text):
@@ -19,7 +20,7 @@ def _labels(text):
 
 
 def test_an_unknown_name_gives_one_line_naming_it_and_the_valid_names():
-    assert "lipm" in NAMES and "sim" in NAMES
+    assert "lipm" in NAMES and "sim" in NAMES and "ray" in NAMES
     result = run_tool("bench", "nosuch", timeout=60)
     assert_refused(result, "bench", "nosuch", *NAMES)
     assert_refused(run_tool("bench", "lipm", "nosuch", timeout=60), "bench", "nosuch")
