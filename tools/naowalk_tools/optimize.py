@@ -137,7 +137,7 @@ def write_evaluations(path, spec, rows):
 def write_best(path, spec, state, search_path):
     best = state.best
     walks = len(spec.conditions)
-    conditions = ", ".join("%s %s" % (name, "/".join(str(c[name]) for c in spec.conditions))
+    conditions = ", ".join("%s %s" % (name, "/".join(dict.fromkeys(str(c[name]) for c in spec.conditions)))
                            for name in spec.condition_names) or "the walk's defaults"
     comments = ["tools/optimize: the best candidate of %s after %d generations" % (search_path, state.generation),
                 "objective %.6g %s: %s" % (best["value"], spec.objective.unit, spec.objective.describe()),
