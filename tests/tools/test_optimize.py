@@ -1,18 +1,21 @@
 """tools/optimize on a real Ray cluster of two one-CPU nodes (conftest.ray_cluster) with real 2-step
 walks of build/naowalk: a tiny search (2 generations of 4 candidates) keeps or improves its best,
 --resume continues it to the very same search, its best.toml walks with `naowalk walk --config`,
-and walks that fail (a missing URDF, a walk past its timeout) are counted while the search goes on.
+and walks that fail (a missing URDF, a walk past its timeout, a walk whose Ray worker is killed)
+are counted while the search goes on.
 Bad search files and flags are refused with one line before any Ray starts."""
 import csv
 import json
 import os
 import re
+import signal
 import subprocess
+import time
 import tomllib
 
 import pytest
 
-from conftest import assert_refused, run_tool
+from conftest import BUILD, ROOT, assert_refused, run_tool
 from png_check import assert_plot_png
 
 SEARCH = """
@@ -142,12 +145,58 @@ walk = { realtime = true }
         assert "urdf" not in tomllib.load(stream)
 
 
+TS = "ts = { lower = 0.8, upper = 1.6 }\n"
+def _ray_worker_of_paced_walk(naowalk, timeout_s=120):
+    """The pid of the Ray worker running a walk whose config has realtime = true (the parent of
+    that naowalk process), once one runs."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        for pid in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                with open("/proc/%s/cmdline" % pid, "rb") as stream:
+                    args = stream.read().decode().split("\0")
+                if args[:3] != [naowalk, "walk", "--config"]:
+                    continue
+                with open(args[3]) as stream:
+                    paced = "realtime = true" in stream.read()
+                with open("/proc/%s/stat" % pid) as stream:
+                    parent = int(stream.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, IndexError, ValueError):
+                continue
+            if paced:
+                return parent
+        time.sleep(0.1)
+    raise AssertionError("no paced walk started within %g s" % timeout_s)
+
+
+def test_a_walk_whose_worker_dies_is_counted_and_the_search_goes_on(ray_cluster, naowalk_walk, tmp_path):
+    search = tmp_path / "dying.toml"
+    search.write_text(SEARCH + "\n[[candidate]]\nwalk = { realtime = true }\n")
+    out = str(tmp_path / "out")
+    optimize = subprocess.Popen([os.path.join(ROOT, "tools", "optimize"), str(search), *TINY, "--address",
+                                 ray_cluster.address, "--out", out], cwd=ROOT, env=dict(os.environ, NAOWALK_BUILD=BUILD),
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        os.kill(_ray_worker_of_paced_walk(naowalk_walk), signal.SIGKILL)
+        stdout, stderr = optimize.communicate(timeout=600)
+    finally:
+        optimize.kill()
+    assert optimize.returncode == 0, (stdout, stderr)
+    rows = _rows(out)
+    assert (rows[0]["source"], rows[0]["outcome"], rows[0]["failed"], float(rows[0]["value"])) == \
+        ("given", "lost", "1", -1.0)
+    assert "WorkerCrashedError" in rows[0]["error"]
+    assert [r["outcome"] for r in rows[1:]] == ["walked"] * 7
+    assert "(8 walks, 1 failed)" in stdout
+
+
 BAD_SEARCH_FILES = [
     ("[parameters\nsx = 1\n", ["not a TOML file"]),
-    ("[parameters]\nsxx = { lower = 0.02, upper = 0.06 }\n", ["sxx", "not a naowalk walk flag"]),
-    ("[parameters]\nsx = { lower = 0.06, upper = 0.02 }\n", ["sx", "lower", "below upper"]),
-    ("[parameters]\nsx = { lower = 0.02, upper = 0.06, initial = 0.1 }\n", ["initial", "outside"]),
-    ("[parameters]\nsx = { lower = 0.02, upper = 0.06, step = 1 }\n", ["step", "lower, upper, initial, scale"]),
+    ("[parameters]\nsxx = { lower = 0.02, upper = 0.06 }\n" + TS, ["sxx", "not a naowalk walk flag"]),
+    ("[parameters]\nsx = { lower = 0.06, upper = 0.02 }\n" + TS, ["sx", "lower", "below upper"]),
+    ("[parameters]\nsx = { lower = 0.02, upper = 0.06, initial = 0.1 }\n" + TS, ["initial", "outside"]),
+    ("[parameters]\nsx = { lower = 0.02, upper = 0.06, step = 1 }\n" + TS, ["step", "lower, upper, initial, scale"]),
+    ("[parameters]\n" + TS, ["[parameters]", "1 parameter", "2 or more"]),
     (SEARCH.replace("seed = [1]", "seed = []"), ["[evaluation] seed", "non-empty list"]),
     (SEARCH + "[objective]\nkind = \"fast\"\n", ["kind", "speed, margin, expression"]),
     (SEARCH + "[objective]\nkind = \"expression\"\nexpression = \"speed_m_s + pace\"\n", ["pace", "summary.json"]),

@@ -111,9 +111,10 @@ class _Reader:
 
     def parameters(self, document):
         table = self.table(document, "parameters")
-        if not table:
-            self.fail("[parameters]", "is missing or empty; expected at least one, e.g. "
-                      "sx = { lower = 0.02, upper = 0.07 }")
+        if len(table) < 2:
+            self.fail("[parameters]", "has %d parameter%s; CMA-ES (the cma package) searches 2 or more, e.g. "
+                      "sx = { lower = 0.02, upper = 0.07 } and ts = { lower = 0.6, upper = 1.5 }"
+                      % (len(table), "" if len(table) == 1 else "s"))
         parameters = []
         for key, spec in table.items():
             name = self.flag("parameters", key)
