@@ -48,9 +48,14 @@ class RayCluster:
             raise RuntimeError("ray start (%s) did not come up:\n%s" % (name, stream.read()[-3000:]))
 
     def start(self):
-        self._start_node("head", ["--head", "--port", str(self.port), "--include-dashboard", "false",
-                                  "--temp-dir", self.temp_dir])
-        self._start_node("worker", ["--address", self.address])
+        """Starts both nodes; if one does not come up, stops what did and raises."""
+        try:
+            self._start_node("head", ["--head", "--port", str(self.port), "--include-dashboard", "false",
+                                      "--temp-dir", self.temp_dir])
+            self._start_node("worker", ["--address", self.address])
+        except BaseException:
+            self.stop()
+            raise
         return self
 
     def stop(self):

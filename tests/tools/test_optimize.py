@@ -8,6 +8,7 @@ import csv
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import time
@@ -146,9 +147,9 @@ walk = { realtime = true }
 
 
 TS = "ts = { lower = 0.8, upper = 1.6 }\n"
-def _ray_worker_of_paced_walk(naowalk, timeout_s=120):
-    """The pid of the Ray worker running a walk whose config has realtime = true (the parent of
-    that naowalk process), once one runs."""
+def _paced_walk(naowalk, timeout_s=120):
+    """(pid, its Ray worker's pid, its folder) of a naowalk walk whose config has realtime = true,
+    once one runs."""
     deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         for pid in filter(str.isdigit, os.listdir("/proc")):
@@ -164,7 +165,7 @@ def _ray_worker_of_paced_walk(naowalk, timeout_s=120):
             except (OSError, IndexError, ValueError):
                 continue
             if paced:
-                return parent
+                return int(pid), parent, os.path.dirname(args[3])
         time.sleep(0.1)
     raise AssertionError("no paced walk started within %g s" % timeout_s)
 
@@ -177,10 +178,16 @@ def test_a_walk_whose_worker_dies_is_counted_and_the_search_goes_on(ray_cluster,
                                  ray_cluster.address, "--out", out], cwd=ROOT, env=dict(os.environ, NAOWALK_BUILD=BUILD),
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        os.kill(_ray_worker_of_paced_walk(naowalk_walk), signal.SIGKILL)
+        walk, worker, folder = _paced_walk(naowalk_walk)
+        os.kill(worker, signal.SIGKILL)
         stdout, stderr = optimize.communicate(timeout=600)
     finally:
         optimize.kill()
+    # The killed worker could not clean up: its walk ends by itself within seconds, then its folder goes.
+    deadline = time.monotonic() + 30
+    while os.path.exists("/proc/%d" % walk) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    shutil.rmtree(folder, ignore_errors=True)
     assert optimize.returncode == 0, (stdout, stderr)
     rows = _rows(out)
     assert (rows[0]["source"], rows[0]["outcome"], rows[0]["failed"], float(rows[0]["value"])) == \
