@@ -230,3 +230,7 @@ def test_bad_flags_get_one_line(naowalk_walk, search_path, tmp_path):
                    "--workers", "--address")
     assert_refused(run_tool("optimize", tmp_path / "none.toml", *out), "optimize", "cannot read", "none.toml")
     assert_refused(run_tool("optimize", search_path, "--resume", *out), "optimize", "--resume", "no ")
+    crowded = tmp_path / "crowded.toml"
+    crowded.write_text(SEARCH + "[[candidate]]\nsx = 0.03\n" * 3)
+    assert_refused(run_tool("optimize", crowded, "--population", "2", *out), "optimize", "3 [[candidate]]",
+                   "--population of 2")

@@ -198,6 +198,9 @@ def main(argv):
     naowalk = args.naowalk or runner.default_naowalk()
     runner.require_walk(naowalk)
     spec = search_file.read(args.search, search_file.walk_flag_names(naowalk))
+    if len(spec.candidates) > args.population:
+        raise ToolError("%s lists %d [[candidate]] tables, more than the --population of %d they join"
+                        % (args.search, len(spec.candidates), args.population))
     checkpoint = os.path.join(args.out, search_checkpoint.FILE)
     expected = search_checkpoint.fingerprint(spec, args.population, args.seed)
     if args.resume:
