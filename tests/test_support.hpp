@@ -1,7 +1,9 @@
 #pragma once
-// Helpers shared by the tests: seeded generators and matrix comparisons with tolerances.
+// Helpers shared by the tests: seeded generators, matrix comparisons with tolerances, and the
+// process's peak memory.
 
 #include <Eigen/Core>
+#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -28,6 +30,16 @@ std::string Str(const Eigen::MatrixBase<A>& a) {
   std::ostringstream out;
   out << a;
   return out.str();
+}
+
+// This process's peak resident memory so far (VmHWM), kB; 0 where /proc does not say.
+inline long PeakResidentKb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return 0;
 }
 
 }  // namespace naowalk::testing

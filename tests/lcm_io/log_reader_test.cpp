@@ -11,6 +11,7 @@
 #include "naowalk/walk_params_t.hpp"
 #include "sample_walk_log.hpp"
 #include "temp_dir.hpp"
+#include "test_support.hpp"
 
 using naowalk::lcm_io::LogError;
 using naowalk::lcm_io::ReadLog;
@@ -192,18 +193,11 @@ TEST_CASE("An array count larger than the event is refused before it is allocate
   naowalk::lcm_io::LogContents log;
   log.path = "huge.lcmlog";
   log.events.push_back(event);
-  const auto peak_kb = [] {  // the process's peak resident memory, kB
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line)) {
-      if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-    }
-    return 0L;
-  };
-  const long before = peak_kb();
+  const long before = naowalk::testing::PeakResidentKb();
   REQUIRE_THROWS_WITH(naowalk::lcm_io::Decode<naowalk::stability_t>(log, log.events[0]),
                       Catch::Contains("huge.lcmlog") && Catch::Contains("stability_t"));
-  CHECK(peak_kb() - before < 100 * 1024);  // refused before the generated decoder allocates
+  CHECK(naowalk::testing::PeakResidentKb() - before <
+        100 * 1024);  // refused before the generated decoder allocates
 }
 
 TEST_CASE("A string length below 1 is refused by the decoder (fuzzing)", "[lcm_io]") {

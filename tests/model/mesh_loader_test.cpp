@@ -7,6 +7,7 @@
 
 #include "naowalk/common/error.hpp"
 #include "stl_box.hpp"
+#include "test_support.hpp"
 
 namespace naowalk::model {
 namespace {
@@ -86,17 +87,9 @@ TEST_CASE("a mesh file assimp asks gigabytes for is refused, in a child process 
          "<library_visual_scenes><visual_scene id=\"scene\"><node id=\"n\">"
          "<instance_geometry url=\"#tri\"/></node></visual_scene></library_visual_scenes>\n"
          "<scene><in\xcbstance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
-  const auto peak_kb = [] {  // this process's peak resident memory, kB
-    std::ifstream status("/proc/self/status");
-    std::string line;
-    while (std::getline(status, line)) {
-      if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
-    }
-    return 0L;
-  };
-  const long before = peak_kb();
+  const long before = naowalk::testing::PeakResidentKb();
   CHECK_THROWS_WITH(LoadMesh(dae.string()), Catch::Contains(dae.string()));
-  CHECK(peak_kb() - before < 100 * 1024);
+  CHECK(naowalk::testing::PeakResidentKb() - before < 100 * 1024);
   std::filesystem::remove(dae);
 }
 
