@@ -138,9 +138,14 @@ def pool_for(address, jobs):
 
 
 def check_ray_flags(address, jobs):
-    """ToolError if --ray and --jobs are given together (a Ray cluster has its own CPUs)."""
+    """A tool's --ray ADDRESS and --jobs N (None where not given) checked: ToolError if both are
+    given (a Ray cluster has its own CPUs) or N < 1. Returns the local pool's walks at a time, N or
+    the number of cores."""
     if address is not None and jobs is not None:
         raise ToolError("--jobs sets the local process pool; with --ray the cluster's CPUs decide (leave out --jobs)")
+    if jobs is not None and jobs < 1:
+        raise ToolError("--jobs must be >= 1, got %d" % jobs)
+    return jobs or os.cpu_count() or 1
 
 
 def _write(run_dir, name, text):

@@ -185,10 +185,7 @@ def parse_args(argv):
                         help="times each timing run (Figures 20-21) is walked, alone (default %(default)s)")
     parser.add_argument("--naowalk", default=None, help="naowalk executable (default $NAOWALK_BIN, else build/naowalk)")
     args, walk_flags = parser.parse_known_args(argv)
-    ray_walks.check_ray_flags(args.ray, args.jobs)
-    if args.jobs is not None and args.jobs < 1:
-        raise ToolError("--jobs must be >= 1, got %d" % args.jobs)
-    args.jobs = args.jobs or os.cpu_count() or 1
+    args.jobs = ray_walks.check_ray_flags(args.ray, args.jobs)
     if args.timing_repeats < 1:
         raise ToolError("--timing-repeats must be >= 1, got %d" % args.timing_repeats)
     if args.steps is not None and args.steps < 1:

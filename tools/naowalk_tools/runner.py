@@ -15,6 +15,7 @@ import sys
 import threading
 import time
 
+from . import walk_task
 from .errors import ToolError
 
 # naowalk walk's exit codes.
@@ -89,12 +90,11 @@ class RunResult:
         self.run_dir = run_dir
         self.exit_code = exit_code
         self.wall_s = wall_s
+        self.log_path = os.path.join(run_dir, "walk.lcmlog")
         if failure is not None:
             self.outcome, self.error, self.summary = failure[0], failure[1], None
-            self.log_path = os.path.join(run_dir, "walk.lcmlog")
             return
         self.outcome = OUTCOMES.get(exit_code, "crashed (exit %d)" % exit_code)
-        self.log_path = os.path.join(run_dir, "walk.lcmlog")
         summary_path = os.path.join(run_dir, "summary.json")
         self.summary = None
         if exit_code in (0, 1) and os.path.isfile(summary_path):
@@ -164,13 +164,7 @@ class Progress:
 def run_one(naowalk, spec, out_dir):
     """Runs one walk into out_dir/spec.name as a local process; returns its RunResult."""
     run_dir = prepare_run_dir(out_dir, spec)
-    config = []
-    if spec.config is not None:
-        config = ["--config", os.path.join(run_dir, "walk.toml")]
-        with open(config[1], "w") as stream:
-            stream.write(spec.config)
-    command = [naowalk, "walk", *config, *spec.flags, "--log", os.path.join(run_dir, "walk.lcmlog"),
-               "--out", run_dir, "--quiet"]
+    command = walk_task.walk_command(naowalk, run_dir, spec.flags, spec.config)
     with open(os.path.join(run_dir, "command.txt"), "w") as stream:
         stream.write(shlex.join(command) + "\n")
     started, start = time.time(), time.monotonic()

@@ -74,10 +74,7 @@ def parse_args(argv):
     parser.add_argument("--normalized-time", action="store_true",
                         help="plot against time since the first step / (ts + td) (paper Figure 14)")
     args, walk_flags = parser.parse_known_args(argv)
-    ray_walks.check_ray_flags(args.ray, args.jobs)
-    if args.jobs is not None and args.jobs < 1:
-        raise ToolError("--jobs must be >= 1, got %d" % args.jobs)
-    args.jobs = args.jobs or os.cpu_count() or 1
+    args.jobs = ray_walks.check_ray_flags(args.ray, args.jobs)
     return args, walk_flags
 
 

@@ -19,6 +19,19 @@ def worker_naowalk(driver_naowalk):
     return os.environ.get(WORKER_NAOWALK_VARIABLE) or driver_naowalk
 
 
+def walk_command(naowalk, folder, flags, config_text):
+    """The `naowalk walk` command of one run whose files go into folder: FOLDER/walk.toml (written
+    here from config_text, if any) as --config before the flags, then FOLDER/walk.lcmlog and
+    FOLDER/summary.json. The local process pool (runner.run_one) builds its runs with it too."""
+    command = [naowalk, "walk"]
+    if config_text is not None:
+        config_path = os.path.join(folder, "walk.toml")
+        with open(config_path, "w") as stream:
+            stream.write(config_text)
+        command += ["--config", config_path]
+    return command + list(flags) + ["--log", os.path.join(folder, "walk.lcmlog"), "--out", folder, "--quiet"]
+
+
 def run_walk(driver_naowalk, flags, config_text, keep_log, timeout_s):
     """Runs `naowalk walk FLAGS` (with --config holding config_text, if any) and returns a dict:
     exit_code (None if it was killed after timeout_s), hung, stdout, stderr, summary (the text of
@@ -27,13 +40,7 @@ def run_walk(driver_naowalk, flags, config_text, keep_log, timeout_s):
     naowalk = worker_naowalk(driver_naowalk)
     with tempfile.TemporaryDirectory(prefix="naowalk-walk-") as folder:
         log_path = os.path.join(folder, "walk.lcmlog")
-        command = [naowalk, "walk"]
-        if config_text is not None:
-            config_path = os.path.join(folder, "walk.toml")
-            with open(config_path, "w") as stream:
-                stream.write(config_text)
-            command += ["--config", config_path]
-        command += list(flags) + ["--log", log_path, "--out", folder, "--quiet"]
+        command = walk_command(naowalk, folder, flags, config_text)
         result = {"command": command, "node": socket.gethostname(), "hung": False, "summary": None, "log": None}
         result["started"], start = time.time(), time.monotonic()
         try:
