@@ -29,8 +29,9 @@ if(orocos_kdl_FOUND)
   target_link_libraries(bench_ik PRIVATE naowalk_ik naowalk_lipm ${orocos_kdl_LIBRARIES})
 endif()
 
-# Simulation: physics step of the standing NAO, against pybullet
-# (tests/bench/sim_bench_pybullet.py in build/venv, where tools/bench installs pybullet).
+# Simulation: physics step of the standing NAO, against pybullet and MuJoCo
+# (tests/bench/sim_bench_pybullet.py and sim_bench_mujoco.py in build/venv, where tools/bench
+# installs both).
 add_executable(bench_sim sim_bench.cpp)
 target_compile_options(bench_sim PRIVATE ${NAOWALK_WARNINGS})
 target_compile_definitions(bench_sim PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -1,15 +1,18 @@
 // Physics step time of the standing NAO (naowalk::sim::NaoSim, 1 ms steps), of the same world
 // with Bullet's own multibody solver, and of the same model in pybullet
-// (tests/bench/sim_bench_pybullet.py), run one after the other: median microseconds per step,
-// real-time factors and ratios. Not a test: it prints numbers.
+// (tests/bench/sim_bench_pybullet.py) and in MuJoCo with its Newton and PGS solvers
+// (tests/bench/sim_bench_mujoco.py), run one after the other: median microseconds per step,
+// real-time factors and ratios. naowalk and Bullet run the robot profile of --robot; the peers
+// have no profile (ideal servos, no sensor models). Not a test: it prints numbers.
 //
-// Usage: build/tests/bench/bench_sim [--steps N] [--iterations N]
+// Usage: build/tests/bench/bench_sim [--robot ideal|nao] [--steps N] [--iterations N]
 //        [--python PATH] [--no-peer]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,6 +32,7 @@ struct Settings {
   int iterations = naowalk::sim::SimOptions{}.solver_iterations;
   std::string python = NAOWALK_BUILD_DIR "/venv/bin/python";
   bool peer = true;
+  std::string robot = "ideal";  // the robot profile of naowalk's and Bullet's runs
 };
 
 double Median(std::vector<double> v) {
@@ -85,6 +89,53 @@ Measured MeasureStanding(const naowalk::sim::SimOptions& options, const Settings
   return {Median(us), sim.HasFallen()};
 }
 
+// The options of profile name ("ideal" or "nao") on top of base.
+naowalk::sim::SimOptions WithProfile(const naowalk::sim::SimOptions& base,
+                                     const std::string& name) {
+  naowalk::sim::SimOptions options = base;
+  naowalk::sim::ApplyRobotProfile(
+      name, name == "nao" ? NAOWALK_SOURCE_DIR "/urdf/nao-robot.toml" : "", options);
+  return options;
+}
+
+// What a peer script reported: "median_us [LABEL] VALUE" and "fallen [LABEL] yes" lines.
+struct Peer {
+  bool ran = false;
+  std::map<std::string, double> median_us;  // by label ("" for a peer with one)
+  std::map<std::string, bool> fallen;       // labels that fell
+};
+
+// Runs a peer command, echoing its own lines (those starting with prefix and their indented
+// continuations) and collecting its results.
+Peer RunPeer(const std::string& command, const std::string& prefix) {
+  Peer result;
+  std::fflush(stdout);
+  FILE* peer = popen(command.c_str(), "r");
+  if (peer == nullptr) return result;
+  char line[512];
+  while (std::fgets(line, sizeof line, peer) != nullptr) {
+    // pybullet also prints its build time and URDF merging steps; keep the peer's own lines.
+    const std::string text = line;
+    std::istringstream fields(text);
+    std::string key;
+    fields >> key;
+    std::vector<std::string> rest;
+    for (std::string word; fields >> word;) rest.push_back(word);
+    if (key == "median_us" && !rest.empty()) {
+      const std::string label = rest.size() > 1 ? rest[0] : "";
+      result.median_us[label] = std::atof(rest.back().c_str());
+    } else if (key == "fallen" && !rest.empty()) {
+      if (rest.back() == "yes") result.fallen[rest.size() > 1 ? rest[0] : ""] = true;
+    } else if ((text.rfind(prefix, 0) == 0 && text.rfind("pybullet build time", 0) != 0) ||
+               (text.rfind("  ", 0) == 0 && !result.median_us.empty())) {
+      std::printf("  %s", line);
+    }
+  }
+  result.ran = pclose(peer) == 0 && !result.median_us.empty();
+  for (const auto& [label, us] : result.median_us) result.ran = result.ran && us > 0.0;
+  return result;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,21 +150,27 @@ int main(int argc, char** argv) {
       s.python = argv[++i];
     } else if (arg == "--no-peer") {
       s.peer = false;
+    } else if (arg == "--robot" && i + 1 < argc &&
+               (std::string(argv[i + 1]) == "ideal" || std::string(argv[i + 1]) == "nao")) {
+      s.robot = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: bench_sim [--steps N] [--iterations N] [--python PATH] [--no-peer]\n");
+                   "usage: bench_sim [--robot ideal|nao] [--steps N] [--iterations N] "
+                   "[--python PATH] [--no-peer]\n");
       return 2;
     }
   }
-  naowalk::sim::SimOptions options;
-  options.urdf_path = NAOWALK_SOURCE_DIR "/urdf/nao.urdf";
-  options.solver_iterations = s.iterations;
+  naowalk::sim::SimOptions ideal;
+  ideal.urdf_path = NAOWALK_SOURCE_DIR "/urdf/nao.urdf";
+  ideal.solver_iterations = s.iterations;
+  const naowalk::sim::SimOptions options = WithProfile(ideal, s.robot);
   const std::string pose_path = NAOWALK_BUILD_DIR "/sim_bench_pose.txt";
   const Measured ours = MeasureStanding(options, s, &pose_path);
   std::printf(
-      "naowalk NaoSim: standing NAO, %d steps of %.0f ms, %d solver iterations "
+      "naowalk NaoSim, --robot %s: standing NAO, %d steps of %.0f ms, %d solver iterations "
       "(%d joint-row pass(es), hard rows last)\n",
-      s.steps, options.dt * 1e3, options.solver_iterations, options.joint_row_passes);
+      s.robot.c_str(), s.steps, options.dt * 1e3, options.solver_iterations,
+      options.joint_row_passes);
   std::printf("  median %.1f us/step, real-time factor %.1f, fallen %s\n", ours.median_us,
               options.dt * 1e6 / ours.median_us, ours.fallen ? "yes" : "no");
   // The same world with Bullet's own multibody solver (the extra hard-row pass is naowalk's).
@@ -127,46 +184,47 @@ int main(int argc, char** argv) {
       bullet.median_us, options.dt * 1e6 / bullet.median_us, bullet.fallen ? "yes" : "no");
   std::printf("ratio Bullet's solver / naowalk's solver time per step: %.2f\n",
               bullet.median_us / ours.median_us);
-  // The same world as the NAO profile: its IMU every step, its compliant soles at every read.
-  naowalk::sim::SimOptions nao = options;
-  naowalk::sim::ApplyRobotProfile("nao", NAOWALK_SOURCE_DIR "/urdf/nao-robot.toml", nao);
-  const Measured real = MeasureStanding(nao, s, nullptr);
+  // naowalk on the other profile in the same run, for the ratio between the two.
+  const std::string other_name = s.robot == "nao" ? "ideal" : "nao";
+  const Measured other = MeasureStanding(WithProfile(ideal, other_name), s, nullptr);
+  std::printf("naowalk NaoSim, --robot %s: median %.1f us/step, real-time factor %.1f, fallen %s\n",
+              other_name.c_str(), other.median_us, options.dt * 1e6 / other.median_us,
+              other.fallen ? "yes" : "no");
   std::printf(
-      "--robot nao (the above: --robot ideal): median %.1f us/step, real-time factor %.1f, "
-      "fallen %s\n",
-      real.median_us, options.dt * 1e6 / real.median_us, real.fallen ? "yes" : "no");
-  std::printf("ratio --robot nao / --robot ideal time per step: %.2f\n",
-              real.median_us / ours.median_us);
+      "ratio --robot nao / --robot ideal time per step: %.2f\n",
+      s.robot == "nao" ? ours.median_us / other.median_us : other.median_us / ours.median_us);
   if (!s.peer) return 0;
 
-  std::ostringstream command;
-  command << s.python << " " << NAOWALK_SOURCE_DIR "/tests/bench/sim_bench_pybullet.py"
-          << " --urdf " << options.urdf_path << " --pose " << pose_path << " --dt " << options.dt
-          << " --iterations " << options.solver_iterations << " --residual "
-          << options.solver_residual << " --friction " << options.friction << " --steps " << s.steps
-          << " --warmup " << s.warmup;
-  std::fflush(stdout);
-  FILE* peer = popen(command.str().c_str(), "r");
-  if (peer == nullptr) {
-    std::printf("pybullet peer: cannot start %s\n", s.python.c_str());
-    return 1;
-  }
-  double theirs = 0.0;
-  char line[512];
-  while (std::fgets(line, sizeof line, peer) != nullptr) {
-    // pybullet also prints its URDF merging steps; keep the peer's own lines.
-    const std::string text = line;
-    if (text.rfind("pybullet ", 0) == 0 && text.rfind("pybullet build time", 0) != 0) {
-      std::printf("  %s", line);
+  std::ostringstream common;
+  common << " --urdf " << options.urdf_path << " --pose " << pose_path << " --dt " << options.dt
+         << " --iterations " << options.solver_iterations << " --friction " << options.friction
+         << " --steps " << s.steps << " --warmup " << s.warmup;
+  const std::string script_dir = NAOWALK_SOURCE_DIR "/tests/bench/";
+  std::ostringstream pybullet_flags, mujoco_flags;
+  pybullet_flags << " --residual " << options.solver_residual;
+  // MuJoCo's position actuators take the ideal servos' gains on either profile.
+  mujoco_flags << " --full-torque-error " << ideal.servo_full_torque_error << " --damping-time "
+               << ideal.servo_damping_time;
+  const Peer pybullet = RunPeer(
+      s.python + " " + script_dir + "sim_bench_pybullet.py" + common.str() + pybullet_flags.str(),
+      "pybullet ");
+  const Peer mujoco = RunPeer(
+      s.python + " " + script_dir + "sim_bench_mujoco.py" + common.str() + mujoco_flags.str(),
+      "mujoco ");
+  bool ran = true;
+  for (const auto& [name, peer] : {std::pair{"pybullet", pybullet}, std::pair{"mujoco", mujoco}}) {
+    if (!peer.ran) {
+      std::printf("%s peer did not run (tools/bench sim installs it)\n", name);
+      ran = false;
+      continue;
     }
-    std::sscanf(line, "median_us %lf", &theirs);
+    for (const auto& [label, median_us] : peer.median_us) {
+      const std::string title = label.empty() ? name : std::string(name) + " " + label;
+      std::printf("%s: median %.1f us/step, real-time factor %.1f%s\n", title.c_str(), median_us,
+                  options.dt * 1e6 / median_us, peer.fallen.count(label) ? ", FALLEN" : "");
+      std::printf("ratio %s / naowalk time per step: %.2f\n", title.c_str(),
+                  median_us / ours.median_us);
+    }
   }
-  if (pclose(peer) != 0 || theirs <= 0.0) {
-    std::printf("pybullet peer did not run (tools/bench sim installs it)\n");
-    return 1;
-  }
-  std::printf("pybullet: median %.1f us/step, real-time factor %.1f\n", theirs,
-              options.dt * 1e6 / theirs);
-  std::printf("ratio pybullet / naowalk time per step: %.2f\n", theirs / ours.median_us);
-  return 0;
+  return ran ? 0 : 1;
 }
