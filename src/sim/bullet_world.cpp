@@ -80,8 +80,12 @@ struct BulletWorld::Impl {
   double self_contact_force = 0.0;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
-  std::vector<btVector3> scratch_omega;
-  std::vector<btVector3> scratch_vel;
+  // Every body's angular and CoM velocity in its own Bullet frame, as the last Step or SetState
+  // left them: worked out on first use after each (the ground truth, the IMU and the divergence
+  // check each read them every step), not once per reader.
+  std::vector<btVector3> body_omega;
+  std::vector<btVector3> body_vel;
+  bool velocities_current = false;
   std::vector<btQuaternion> scratch_world_to_local;
 
   Impl(const model::UrdfModel& m, const WorldOptions& o) : model(m), options(o) {}
@@ -100,6 +104,7 @@ struct BulletWorld::Impl {
   void BuildMultiBody();
   void UpdateBodyPoses();
   void CollectContacts();
+  void UpdateBodyVelocities();
 };
 
 void BulletWorld::Impl::GroupBodies() {
@@ -326,6 +331,15 @@ std::vector<int> BulletWorld::Impl::LimbGroups() const {
 
 void BulletWorld::Impl::UpdateBodyPoses() { MultiBodyPoses(*body, scratch_world_to_local, X_W_B); }
 
+void BulletWorld::Impl::UpdateBodyVelocities() {
+  if (velocities_current) return;
+  const size_t n = static_cast<size_t>(body->getNumLinks()) + 1;
+  body_omega.resize(n);
+  body_vel.resize(n);
+  body->compTreeLinkVelocities(body_omega.data(), body_vel.data());
+  velocities_current = true;
+}
+
 void BulletWorld::Impl::CollectContacts() {
   contacts.clear();
   self_contact_force = 0.0;
@@ -442,6 +456,7 @@ void BulletWorld::SetState(const Iso3& X_W_root, std::span<const double> q_joint
   w.contacts.clear();
   w.self_contact_force = 0.0;
   w.UpdateBodyPoses();
+  w.velocities_current = false;
 }
 
 void BulletWorld::SetJointMotor(int joint, double position_target, double velocity_target,
@@ -463,6 +478,7 @@ void BulletWorld::SetJointMotor(int joint, double position_target, double veloci
 void BulletWorld::Step() {
   Impl& w = *impl_;
   w.world.stepSimulation(w.options.dt, 0, w.options.dt);
+  w.velocities_current = false;
   w.UpdateBodyPoses();
   w.CollectContacts();
 }
@@ -500,32 +516,27 @@ Iso3 BulletWorld::LinkPose(int link) const {
 
 void BulletWorld::LinkVelocity(int link, Vec3& omega_W, Vec3& v_W) const {
   Impl& w = *impl_;
-  const size_t n = static_cast<size_t>(w.body->getNumLinks()) + 1;
-  w.scratch_omega.resize(n);
-  w.scratch_vel.resize(n);
-  w.body->compTreeLinkVelocities(w.scratch_omega.data(), w.scratch_vel.data());
+  w.UpdateBodyVelocities();
   const size_t b = static_cast<size_t>(w.body_of_link.at(static_cast<size_t>(link)));
   const Mat3& R_W_B = w.X_W_B[b].linear();
-  omega_W = R_W_B * ToEigen(w.scratch_omega[b]);
-  const Vec3 v_W_com = R_W_B * ToEigen(w.scratch_vel[b]);
+  omega_W = R_W_B * ToEigen(w.body_omega[b]);
+  const Vec3 v_W_com = R_W_B * ToEigen(w.body_vel[b]);
   const Vec3 p_W_link = LinkPose(link).translation();
   v_W = v_W_com + omega_W.cross(p_W_link - w.X_W_B[b].translation());
 }
 
 MomentumState BulletWorld::Momentum() const {
   Impl& w = *impl_;
-  const size_t n = static_cast<size_t>(w.body->getNumLinks()) + 1;
-  w.scratch_omega.resize(n);
-  w.scratch_vel.resize(n);
-  w.body->compTreeLinkVelocities(w.scratch_omega.data(), w.scratch_vel.data());
+  w.UpdateBodyVelocities();
+  const size_t n = w.body_omega.size();
   MomentumState out;
   Vec3 weighted_com = Vec3::Zero();
   for (size_t b = 0; b < n; ++b) {
     const Body& body = w.bodies[b];
     const Mat3& R_W_B = w.X_W_B[b].linear();
     const Vec3& p_W_com = w.X_W_B[b].translation();
-    const Vec3 omega_W = R_W_B * ToEigen(w.scratch_omega[b]);
-    const Vec3 v_W = R_W_B * ToEigen(w.scratch_vel[b]);
+    const Vec3 omega_W = R_W_B * ToEigen(w.body_omega[b]);
+    const Vec3 v_W = R_W_B * ToEigen(w.body_vel[b]);
     out.mass += body.mass;
     weighted_com += body.mass * p_W_com;
     out.P_W += body.mass * v_W;

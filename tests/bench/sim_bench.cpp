@@ -6,7 +6,8 @@
 // have no profile (ideal servos, no sensor models). Not a test: it prints numbers.
 //
 // Usage: build/tests/bench/bench_sim [--robot ideal|nao] [--steps N] [--iterations N]
-//        [--python PATH] [--no-peer]
+//        [--python PATH] [--no-peer] [--only-naowalk]
+// --only-naowalk: naowalk's step on the --robot profile alone (for a profiler such as perf).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +33,7 @@ struct Settings {
   int iterations = naowalk::sim::SimOptions{}.solver_iterations;
   std::string python = NAOWALK_BUILD_DIR "/venv/bin/python";
   bool peer = true;
+  bool only_naowalk = false;
   std::string robot = "ideal";  // the robot profile of naowalk's and Bullet's runs
 };
 
@@ -150,13 +152,15 @@ int main(int argc, char** argv) {
       s.python = argv[++i];
     } else if (arg == "--no-peer") {
       s.peer = false;
+    } else if (arg == "--only-naowalk") {
+      s.only_naowalk = true;
     } else if (arg == "--robot" && i + 1 < argc &&
                (std::string(argv[i + 1]) == "ideal" || std::string(argv[i + 1]) == "nao")) {
       s.robot = argv[++i];
     } else {
       std::fprintf(stderr,
                    "usage: bench_sim [--robot ideal|nao] [--steps N] [--iterations N] "
-                   "[--python PATH] [--no-peer]\n");
+                   "[--python PATH] [--no-peer] [--only-naowalk]\n");
       return 2;
     }
   }
@@ -173,6 +177,7 @@ int main(int argc, char** argv) {
       options.joint_row_passes);
   std::printf("  median %.1f us/step, real-time factor %.1f, fallen %s\n", ours.median_us,
               options.dt * 1e6 / ours.median_us, ours.fallen ? "yes" : "no");
+  if (s.only_naowalk) return 0;
   // The same world with Bullet's own multibody solver (the extra hard-row pass is naowalk's).
   naowalk::sim::SimOptions reference = options;
   reference.reference_solver = true;

@@ -112,6 +112,39 @@ TEST_CASE("in free fall the momentum changes by gravity alone", "[sim]") {
   CHECK(end.mass == Approx(model.TotalMass()).epsilon(1e-14));
 }
 
+TEST_CASE("link velocities and momentum are those of the latest Step or SetState", "[sim]") {
+  // Read after every change of state: a reading kept from an earlier state would show.
+  const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
+  WorldOptions options;
+  BulletWorld world(model, options);
+  std::vector<double> q(model.joints.size(), 0.0);
+  for (size_t j = 0; j < q.size(); ++j) {
+    if (model.joints[j].type == model::UrdfJointType::kRevolute) {
+      q[j] = 0.5 * (model.joints[j].lower + model.joints[j].upper);
+    }
+  }
+  Iso3 X = Iso3::Identity();
+  X.translation() = Vec3(0, 0, 3.0);
+  const int torso = model.LinkIndex("torso");
+  const double mg = model.TotalMass() * options.gravity;
+  Vec3 omega_W, v_W;
+  for (int round = 0; round < 2; ++round) {
+    world.SetState(X, q);
+    world.LinkVelocity(torso, omega_W, v_W);
+    CHECK(v_W.norm() == 0.0);
+    CHECK(world.Momentum().P_W.norm() == 0.0);
+    for (int k = 1; k <= 5; ++k) {  // free fall: every link at -g t
+      world.Step();
+      const double t = k * options.dt;
+      world.LinkVelocity(torso, omega_W, v_W);
+      CHECK(std::abs(v_W.z() + options.gravity * t) < 1e-9);
+      CHECK(std::abs(world.Momentum().P_W.z() + mg * t) < 1e-9);
+      world.LinkVelocity(torso, omega_W, v_W);  // a second reading of the same state
+      CHECK(std::abs(v_W.z() + options.gravity * t) < 1e-9);
+    }
+  }
+}
+
 TEST_CASE("an STL box collides through assimp and rests at its half height", "[sim]") {
   const auto path = std::filesystem::temp_directory_path() / "naowalk_bullet_world_box.stl";
   const Vec3 half(0.05, 0.04, 0.03);
