@@ -86,12 +86,61 @@ toml::table Parse(const std::string& path) {
   }
 }
 
+// A [[command]] table (steps, vx, vy, omega) as the text of --command: "STEPS:VX,VY,OMEGA".
+std::string CommandText(const toml::table& table, const std::string& path) {
+  const std::string where = Where(path, table.source());
+  std::string steps;
+  std::array<std::string, 3> velocity{"0", "0", "0"};
+  static constexpr std::array<const char*, 3> kAxes{"vx", "vy", "omega"};
+  for (const auto& [toml_key, node] : table) {
+    const std::string key(toml_key.str());
+    if (key == "steps") {
+      const std::optional<std::string> value = ValueText(node, Kind::kInteger);
+      if (!value) throw InputError(where + ": [[command]] steps must be an integer");
+      steps = *value;
+      continue;
+    }
+    std::size_t axis = 0;
+    while (axis < kAxes.size() && key != kAxes[axis]) ++axis;
+    if (axis == kAxes.size()) {
+      throw InputError(where + ": [[command]] key '" + key + "': expected steps, vx, vy or omega");
+    }
+    const std::optional<std::string> value = ValueText(node, Kind::kNumber);
+    if (!value) throw InputError(where + ": [[command]] " + key + " must be a number");
+    velocity[axis] = *value;
+  }
+  if (steps.empty()) throw InputError(where + ": [[command]] needs steps");
+  return steps + ":" + velocity[0] + "," + velocity[1] + "," + velocity[2];
+}
+
 // The "--key=value" flags of the file at path, for the subcommand `command`.
 std::vector<std::string> FlagsOf(const CLI::App& command, const std::string& path) {
   std::vector<std::string> flags;
   for (const auto& [toml_key, node] : Parse(path)) {
     const std::string key(toml_key.str());
     const std::string where = Where(path, node.source());
+    const CLI::Option* repeatable = command.get_option_no_throw("--" + key);
+    if (node.is_array() && repeatable != nullptr &&
+        repeatable->get_multi_option_policy() == CLI::MultiOptionPolicy::TakeAll) {
+      // A repeatable flag: one flag per element ([[command]] tables, or values of its kind).
+      for (const toml::node& element : *node.as_array()) {
+        const std::string element_where = Where(path, element.source());
+        std::optional<std::string> value;
+        if (const toml::table* table = element.as_table(); table != nullptr && key == "command") {
+          value = CommandText(*table, path);
+        } else {
+          value = ValueText(element, KindOf(*repeatable));
+        }
+        if (!value) {
+          throw InputError(element_where + ": each " + key + " must be " +
+                           (key == "command" ? std::string("a [[command]] table")
+                                             : std::string(Name(KindOf(*repeatable)))) +
+                           ", got " + TypeOf(element));
+        }
+        flags.push_back("--" + key + "=" + *value);
+      }
+      continue;
+    }
     if (node.is_table()) {
       throw InputError(where + ": table [" + key + "]: naowalk " + command.get_name() +
                        " reads no tables, only its flags as top-level keys");

@@ -5,8 +5,12 @@
 // number for a real one, a string otherwise. CLI11 reads config files only for the top-level app,
 // so the file is turned into flags placed right after the subcommand's name: flags given on the
 // command line come later and win (options take the last value).
-// Tables ([name]) are the place for what is not a flag (a scripted command's own sections); the
-// subcommands read none yet, so each is refused by name.
+// A repeatable flag takes an array, one flag per element: `push = ["1.0:10,0", "3.0:0,8"]`. The
+// balance walk's script is an array of tables, each a --command STEPS:VX,VY,OMEGA:
+//   [[command]]
+//   steps = 8
+//   vx = 0.15
+// Any other table ([name]) is refused by name.
 
 #include <CLI/CLI.hpp>
 #include <string>

@@ -6,7 +6,7 @@
 namespace naowalk::app {
 
 void LogObserver::OnCycle(const WalkCycle& cycle) {
-  lcm_io::FillState(cycle.record, plan_, cycle.truth_S, cycle.utime, state_);
+  lcm_io::FillState(cycle.record, cycle.truth_S, cycle.utime, state_);
   lcm_io::FillStability(cycle.record, cycle.truth_S, cycle.utime, stability_);
   lcm_io::FillTiming(cycle.record, method_, cycle.utime, timing_);
   lcm_io::FillTruth(cycle.truth, cycle.utime, truth_);

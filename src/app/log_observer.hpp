@@ -6,7 +6,6 @@
 #include "naowalk/controller_timing_t.hpp"
 #include "naowalk/ik/ik_method.hpp"
 #include "naowalk/lcm_io/publisher.hpp"
-#include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/sim_truth_t.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_state_t.hpp"
@@ -16,15 +15,14 @@ namespace naowalk::app {
 
 class LogObserver : public WalkObserver {
  public:
-  // publisher and plan must outlive the observer.
-  LogObserver(lcm_io::Publisher& publisher, const lipm::WalkPlan& plan, ik::IkMethod method)
-      : publisher_(publisher), plan_(plan), method_(method) {}
+  // publisher must outlive the observer.
+  LogObserver(lcm_io::Publisher& publisher, ik::IkMethod method)
+      : publisher_(publisher), method_(method) {}
 
   void OnCycle(const WalkCycle& cycle) override;
 
  private:
   lcm_io::Publisher& publisher_;
-  const lipm::WalkPlan& plan_;
   ik::IkMethod method_;
   // Reused from cycle to cycle: no allocation once they have their sizes.
   naowalk::walk_state_t state_;

@@ -114,7 +114,7 @@ void RunRender(const RenderCommandOptions& options) {
   const render::WalkVideoOptions video_options = ToWalkVideoOptions(options.video, period);
   const std::unique_ptr<render::WalkVideo> video = OpenWalkVideo(video_options);
 
-  lcm_io::WalkFrameBuilder frames(model, plan);
+  lcm_io::WalkFrameBuilder frames(model, plan.Footsteps(), plan.StepCount());
   for (const naowalk::walk_state_t& state : walk.states) {
     if (video->FramesDue(1e-6 * static_cast<double>(state.utime)) == 0) continue;
     const auto found = walk.stability_by_utime.find(state.utime);

@@ -6,12 +6,19 @@
 namespace naowalk::app {
 
 VideoObserver::VideoObserver(const render::WalkVideoOptions& options, const model::UrdfModel& model,
-                             const lipm::WalkPlan& plan)
-    : model_(model), plan_(plan), video_(OpenWalkVideo(options)), frames_(model, plan) {}
+                             const std::vector<lipm::Footstep>& footsteps, int step_count)
+    : model_(model),
+      footsteps_(footsteps),
+      video_(OpenWalkVideo(options)),
+      frames_(model, footsteps, step_count) {}
 
 void VideoObserver::OnCycle(const WalkCycle& cycle) {
   if (video_->FramesDue(1e-6 * static_cast<double>(cycle.utime)) == 0) return;
-  lcm_io::FillState(cycle.record, plan_, cycle.truth_S, cycle.utime, state_);
+  if (footsteps_.size() != shown_footsteps_) {
+    frames_.SetFootsteps(footsteps_);
+    shown_footsteps_ = footsteps_.size();
+  }
+  lcm_io::FillState(cycle.record, cycle.truth_S, cycle.utime, state_);
   lcm_io::FillStability(cycle.record, cycle.truth_S, cycle.utime, stability_);
   const render::WalkFrame& frame = frames_.Build(state_, &stability_);
   video_->AddFrame(model_, frames_.LinkPoses(), frame);

@@ -4,9 +4,10 @@
 // the log.
 
 #include <memory>
+#include <vector>
 
 #include "naowalk/lcm_io/walk_frame_builder.hpp"
-#include "naowalk/lipm/walk_plan.hpp"
+#include "naowalk/lipm/footstep.hpp"
 #include "naowalk/model/urdf_model.hpp"
 #include "naowalk/render/walk_video.hpp"
 #include "naowalk/stability_t.hpp"
@@ -17,10 +18,10 @@ namespace naowalk::app {
 
 class VideoObserver : public WalkObserver {
  public:
-  // Opens the video (InputError when ffmpeg or OSMesa cannot start). model and plan must outlive
-  // the observer.
+  // Opens the video (InputError when ffmpeg or OSMesa cannot start). model and footsteps must
+  // outlive the observer; footsteps are read at every frame (a walk may add to them).
   VideoObserver(const render::WalkVideoOptions& options, const model::UrdfModel& model,
-                const lipm::WalkPlan& plan);
+                const std::vector<lipm::Footstep>& footsteps, int step_count);
 
   void OnCycle(const WalkCycle& cycle) override;
   // Finishes the video.
@@ -28,9 +29,10 @@ class VideoObserver : public WalkObserver {
 
  private:
   const model::UrdfModel& model_;
-  const lipm::WalkPlan& plan_;
+  const std::vector<lipm::Footstep>& footsteps_;
   std::unique_ptr<render::WalkVideo> video_;
   lcm_io::WalkFrameBuilder frames_;
+  std::size_t shown_footsteps_ = 0;  // footsteps_.size() when frames_ last took them
   naowalk::walk_state_t state_;
   naowalk::stability_t stability_;
 };

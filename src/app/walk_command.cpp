@@ -3,6 +3,8 @@
 // asked), the summary to stdout and <out>/summary.json. Exit 0 walked, 1 fell, 2 bad input,
 // 130 interrupted.
 
+#include "naowalk/control/walk_command.hpp"
+
 #include <unistd.h>
 
 #include <csignal>
@@ -10,11 +12,13 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "data_file.hpp"
 #include "naowalk/common/error.hpp"
 #include "naowalk/ik/ik_method.hpp"
+#include "naowalk/sim/torso_push.hpp"
 #include "physics_options.hpp"
 #include "seed_option.hpp"
 #include "video_options.hpp"
@@ -47,7 +51,64 @@ struct WalkFlags {
   std::string encoders = "exact";
   bool quiet = false;
   VideoFlags video;
+  // The balance walk (--controller balance).
+  std::string controller = "paper";
+  control::WalkCommand command{0.1, 0.0, 0.0};  // --vx --vy --omega
+  std::vector<std::string> script;              // --command STEPS:VX,VY,OMEGA, repeated
+  std::vector<std::string> pushes;              // --push T:FX,FY[:DURATION], repeated
+  int rate = 50;
+  std::string feedback = "on";
+  double step_period = control::FootstepOptions{}.step_period_s;
+  double step_height = control::BalanceOptions{}.step_height;
+  std::vector<const CLI::Option*> balance_only;  // flags that need --controller balance
+  const CLI::Option* speed_fraction_option = nullptr;
 };
+
+// "STEPS:VX,VY,OMEGA" of --command.
+control::CommandSegment ParseCommandSegment(const std::string& text) {
+  const std::string form =
+      "--command must be STEPS:VX,VY,OMEGA (m/s, m/s, rad/s), got '" + text + "'";
+  control::CommandSegment segment;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d:%lf,%lf,%lf%c", &segment.steps, &segment.command.vx,
+                  &segment.command.vy, &segment.command.omega, &tail) != 4) {
+    throw InputError(form);
+  }
+  return segment;
+}
+
+// The balance walk's flags into run.balance and the rate into the controller and the robot.
+void ResolveBalance(WalkFlags& f) {
+  control::BalanceOptions& b = f.run.balance;
+  const bool balance = f.run.kind == ControllerKind::kBalance;
+  if (!balance) {
+    for (const CLI::Option* option : f.balance_only) {
+      if (option->count() > 0) {
+        throw InputError(option->get_name() +
+                         " needs --controller balance (the paper's walk is "
+                         "its plan, at 50 Hz)");
+      }
+    }
+    return;
+  }
+  RequireInput(f.rate == 50 || f.rate == 100, "--rate", "50 or 100 Hz", f.rate);
+  f.run.controller.cycle_s = 1.0 / f.rate;
+  f.sim.leg_target_spread_s = f.run.controller.cycle_s;  // the boards spread each command
+  b.torso_height = f.run.walk.zc;
+  b.steps.step_period_s = f.step_period;
+  b.step_height = f.step_height;
+  // The fast steps need the joints' whole speed unless asked otherwise.
+  if (f.speed_fraction_option->count() == 0) f.run.controller.speed_fraction = 1.0;
+  b.script.clear();
+  if (f.script.empty()) {
+    control::Validate(f.command, b.limits, "--");
+    b.script.push_back({f.run.walk.steps, f.command});
+  }
+  for (const std::string& text : f.script) b.script.push_back(ParseCommandSegment(text));
+  if (!ChooseBetween("--feedback", f.feedback, "on", "off")) {
+    b.gyro_pitch_gain = b.gyro_roll_gain = b.step_gain = b.state_gain = 0.0;
+  }
+}
 
 // Choice strings -> settings; InputError names the flag and what it accepts.
 void Resolve(WalkFlags& f) {
@@ -77,9 +138,16 @@ void Resolve(WalkFlags& f) {
   RequireInput(transfer.hysteresis >= 0.0 && transfer.hysteresis <= 0.5, "--fsr-hysteresis",
                "in [0, 0.5]", transfer.hysteresis);
   ResolvePhysicsOptions(f.physics, f.sim);
+  if (f.rate == 100) c.cycle_s = 0.01;  // checked with the balance flags below
   const double steps_per_cycle = c.cycle_s / f.sim.dt;
   RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
-               "a divisor of the 0.02 s control period", f.sim.dt);
+               "a divisor of the " + std::to_string(c.cycle_s).substr(0, 4) + " s control period",
+               f.sim.dt);
+  f.run.kind = ChooseBetween("--controller", f.controller, "paper", "balance")
+                   ? ControllerKind::kPaper
+                   : ControllerKind::kBalance;
+  ResolveBalance(f);
+  for (const std::string& text : f.pushes) f.sim.pushes.push_back(sim::ParsePush(text, "--push"));
   f.sim.seed = ParseSeed(f.seed);
   f.outputs.progress = !f.quiet && isatty(STDERR_FILENO);
   if (f.video.Wanted()) f.outputs.video = ToWalkVideoOptions(f.video, c.cycle_s);
@@ -127,9 +195,11 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
                   "IK method: lm (Levenberg-Marquardt), nr (Newton-Raphson), gd "
                   "(gradient descent)")
       ->capture_default_str();
-  cmd->add_option("--speed-fraction", f->run.controller.speed_fraction,
-                  "Fraction of each joint's maximum speed for the targets, in (0, 1]")
-      ->capture_default_str();
+  f->speed_fraction_option =
+      cmd->add_option("--speed-fraction", f->run.controller.speed_fraction,
+                      "Fraction of each joint's maximum speed for the targets, in (0, 1] (the "
+                      "balance walk: 1 unless given)")
+          ->capture_default_str();
   cmd->add_flag("--measure,!--no-measure", f->measure,
                 "Measure CoP, area of support and margin every cycle (default on)");
   cmd->add_option("--z-eps", f->run.controller.stability.z_eps,
@@ -176,6 +246,36 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--quiet", f->quiet, "No progress line and no summary on stdout");
   AddVideoOptions(*cmd, f->video);
+  cmd->add_option("--controller", f->controller,
+                  "paper: the paper's open-loop LIPM walk (§3.1); balance: the closed-loop walk "
+                  "(preview control, capture-point steps, gyro and FSR feedback)")
+      ->capture_default_str();
+  f->balance_only = {
+      cmd->add_option("--vx", f->command.vx, "Balance walk: forward speed [m/s]")
+          ->capture_default_str(),
+      cmd->add_option("--vy", f->command.vy, "Balance walk: leftward speed [m/s]")
+          ->capture_default_str(),
+      cmd->add_option("--omega", f->command.omega, "Balance walk: turning speed, left [rad/s]")
+          ->capture_default_str(),
+      cmd->add_option("--command", f->script,
+                      "Balance walk: STEPS:VX,VY,OMEGA, repeated in order (a path; [[command]] "
+                      "tables in --config); replaces --vx --vy --omega and --steps")
+          ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll),
+      cmd->add_option("--rate", f->rate, "Balance walk: control rate, 50 or 100 Hz")
+          ->capture_default_str(),
+      cmd->add_option("--step-period", f->step_period,
+                      "Balance walk: one step, single and double support [s]")
+          ->capture_default_str(),
+      cmd->add_option("--step-height", f->step_height,
+                      "Balance walk: the swing sole's peak lift [m]")
+          ->capture_default_str(),
+      cmd->add_option("--feedback", f->feedback,
+                      "Balance walk: on, or off (no gyro, step or state feedback: open loop)")
+          ->capture_default_str()};
+  cmd->add_option("--push", f->pushes,
+                  "Push the torso: T:FX,FY[:DURATION] (walk time s, world N, s; 0.1 s by "
+                  "default), repeatable")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->callback([f, &exit_code] { exit_code = RunWalkCommand(*f); });
 }
 

@@ -35,13 +35,12 @@ control::CycleTruth TruthInSupportFrame(const sim::GroundTruth& truth, Foot supp
   return out;
 }
 
-WalkLoopResult WalkLoop::Run(sim::NaoSim& robot, control::WalkController& controller,
-                             const lipm::WalkPlan& plan, double cycle_s,
-                             const volatile std::sig_atomic_t& stop, bool realtime) {
+WalkLoopResult WalkLoop::Run(sim::NaoSim& robot, control::CycleController& controller,
+                             double cycle_s, const volatile std::sig_atomic_t& stop,
+                             bool realtime) {
   WalkLoopResult result;
   const WallClock::time_point wall_start = WallClock::now();
-  const int cycles = plan.SampleCount(cycle_s);
-  for (int k = 0; k < cycles; ++k) {
+  for (int k = 0; !controller.Finished(k); ++k) {
     const double t = k * cycle_s;
     const control::CycleRecord& record = controller.Cycle(robot, t);
     const sim::GroundTruth& truth = robot.Truth();  // read before the next Advance

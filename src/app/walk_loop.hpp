@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "naowalk/control/walk_controller.hpp"
-#include "naowalk/lipm/walk_plan.hpp"
+#include "naowalk/control/cycle_controller.hpp"
+#include "naowalk/control/cycle_truth.hpp"
 #include "naowalk/sim/nao_sim.hpp"
 #include "walk_observer.hpp"
 
@@ -29,11 +29,10 @@ class WalkLoop {
   // Observers see the cycles in the order they are added; they must outlive Run.
   void Add(WalkObserver& observer) { observers_.push_back(&observer); }
 
-  // Runs plan.SampleCount(cycle_s) cycles of controller on robot from the robot's current state.
-  // stop is polled once per cycle (set by a SIGINT handler); realtime paces the cycles to the
-  // wall clock.
-  WalkLoopResult Run(sim::NaoSim& robot, control::WalkController& controller,
-                     const lipm::WalkPlan& plan, double cycle_s,
+  // Runs cycles of controller, cycle_s apart, on robot from the robot's current state until the
+  // controller is finished. stop is polled once per cycle (set by a SIGINT handler); realtime
+  // paces the cycles to the wall clock.
+  WalkLoopResult Run(sim::NaoSim& robot, control::CycleController& controller, double cycle_s,
                      const volatile std::sig_atomic_t& stop, bool realtime);
 
  private:

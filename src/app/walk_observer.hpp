@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
+#include "naowalk/control/cycle_record.hpp"
 #include "naowalk/control/cycle_truth.hpp"
-#include "naowalk/control/walk_controller.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 
 namespace naowalk::app {

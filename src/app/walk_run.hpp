@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "naowalk/control/balance_options.hpp"
 #include "naowalk/control/controller_options.hpp"
 #include "naowalk/lipm/walk_params.hpp"
 #include "naowalk/render/walk_video.hpp"
@@ -15,10 +16,15 @@
 
 namespace naowalk::app {
 
+// Which controller walks: the paper's open-loop LIPM walk (§3.1), or the closed-loop balance walk.
+enum class ControllerKind { kPaper, kBalance };
+
 // The plan and the controller of a run (the simulation's settings are sim::SimOptions).
 struct RunSettings {
-  lipm::WalkParams walk;
-  control::ControllerOptions controller;
+  ControllerKind kind = ControllerKind::kPaper;
+  lipm::WalkParams walk;                  // the paper's walk
+  control::ControllerOptions controller;  // IK, speed fraction, measuring (both controllers)
+  control::BalanceOptions balance;        // the balance walk
 };
 
 struct WalkOutputs {
@@ -33,7 +39,8 @@ struct WalkOutputs {
 inline constexpr double kHoldS = 0.5;
 
 // Runs the walk. Throws InputError for an unreachable plan or bad settings before anything is
-// simulated. stop is polled once per cycle (set by a SIGINT handler).
+// simulated. stop is polled once per cycle (set by a SIGINT handler). sim_options.pushes are in
+// walk time (0 at the walk's first cycle).
 WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
                     const WalkOutputs& outputs, const volatile std::sig_atomic_t& stop);
 

@@ -37,6 +37,7 @@ std::string SummaryJson(const WalkSummary& s) {
   const auto number = [&out](const char* key, double value) {
     out << "  \"" << key << "\": " << value << ",\n";
   };
+  out << "  \"controller\": " << JsonString(s.controller) << ",\n";
   out << "  \"steps_planned\": " << s.steps_planned << ",\n";
   out << "  \"steps_completed\": " << s.steps_completed << ",\n";
   out << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n";
@@ -47,6 +48,10 @@ std::string SummaryJson(const WalkSummary& s) {
   number("duration_s", s.duration_s);
   number("distance_m", s.distance_m);
   number("distance_planned_m", s.distance_planned_m);
+  number("walk_time_s", s.walk_time_s);
+  number("speed_mps", s.speed_mps);
+  number("path_error_m", s.path_error_m);
+  number("heading_error_rad", s.heading_error_rad);
   number("margin_min_m", s.margin_min_m);
   number("margin_mean_m", s.margin_mean_m);
   number("margin_positive_fraction", s.margin_positive_fraction);
@@ -90,6 +95,12 @@ std::string SummaryText(const WalkSummary& s) {
   }
   out << "distance " << 1e3 * s.distance_m << " mm of " << 1e3 * s.distance_planned_m
       << " mm planned\n";
+  if (s.controller == "balance") {
+    out << std::setprecision(3) << "speed " << s.speed_mps << " m/s over " << s.walk_time_s
+        << " s; end " << 1e3 * s.path_error_m << " mm and " << s.heading_error_rad
+        << " rad from the commanded path\n"
+        << std::setprecision(1);
+  }
   out << "margin (FSR) min " << 1e3 * s.margin_min_m << " mm, mean " << 1e3 * s.margin_mean_m
       << " mm, > 0 for " << 100.0 * s.margin_positive_fraction << " % of cycles\n";
   out << "margin (ground truth) min " << 1e3 * s.margin_gt_min_m << " mm, mean "

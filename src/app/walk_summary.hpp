@@ -9,6 +9,7 @@
 namespace naowalk::app {
 
 struct WalkSummary {
+  std::string controller = "paper";  // "paper" or "balance"
   int steps_planned = 0;
   int steps_completed = 0;  // steps whose end the robot reached standing
   bool fell = false;
@@ -18,6 +19,13 @@ struct WalkSummary {
   double duration_s = 0.0;   // walk time simulated
   double distance_m = 0.0;   // torso x walked (ground truth)
   double distance_planned_m = 0.0;
+  // The balance walk (zero for the paper's): time from the first lift-off to the last landing,
+  // the torso's straight-line distance over it, and the final torso against the commanded path's
+  // end (ground truth).
+  double walk_time_s = 0.0;
+  double speed_mps = 0.0;
+  double path_error_m = 0.0;
+  double heading_error_rad = 0.0;
   double margin_min_m = 0.0;  // measured (FSR) margin
   double margin_mean_m = 0.0;
   double margin_positive_fraction = 0.0;  // of measured cycles

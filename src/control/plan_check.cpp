@@ -7,9 +7,6 @@
 
 namespace naowalk::control {
 
-namespace {
-
-// Knees bent, feet flat: a guess from which IK reaches the standing pose at any usable zc.
 LegAngles BentKneeGuess() {
   LegAngles q = LegAngles::Zero();
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
@@ -20,8 +17,6 @@ LegAngles BentKneeGuess() {
   }
   return q;
 }
-
-}  // namespace
 
 PlanCheck CheckPlan(const lipm::WalkPlan& plan, const ControllerOptions& options) {
   ik::IkOptions ik_options = options.ik;

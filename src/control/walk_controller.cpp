@@ -1,7 +1,6 @@
 #include "naowalk/control/walk_controller.hpp"
 
 #include <chrono>
-#include <limits>
 
 #include "naowalk/control/pose_targets.hpp"
 
@@ -11,33 +10,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The stability of a cycle that did not measure: no CoP and no margin (NaN, as for kNoForce), no
-// force, nothing on the ground, an empty hull.
-stability::StabilityResult MakeUnmeasured() {
-  stability::StabilityResult result{};
-  result.status = stability::MarginStatus::kNotMeasured;
-  result.cop_S.setConstant(std::numeric_limits<double>::quiet_NaN());
-  result.total_force_N = 0.0;
-  result.margin_m = std::numeric_limits<double>::quiet_NaN();
-  result.on_ground.fill(false);
-  result.hull_size = 0;
-  result.hull_S.fill(Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
-  return result;
-}
-
-const stability::StabilityResult kUnmeasured = MakeUnmeasured();
-
 double MicrosecondsBetween(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double, std::micro>(to - from).count();
 }
 
 }  // namespace
 
+bool WalkController::Finished(int cycle) const { return cycle >= cycles_; }
+
 WalkController::WalkController(const lipm::WalkPlan& plan, const ControllerOptions& options,
                                const LegAngles& q_start)
-    : plan_(plan), options_(options), last_good_(q_start) {
-  Validate(options_);
-}
+    : plan_(plan),
+      options_(options),
+      cycles_((Validate(options), plan.SampleCount(options.cycle_s))),
+      last_good_(q_start) {}
 
 const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
   CycleRecord& r = record_;
@@ -49,6 +35,8 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
   r.imu = robot.ReadImu();
 
   r.sample = plan_.Sample(t);
+  r.step_start_t = plan_.StepStart(r.sample.step);
+  r.step_count = plan_.StepCount();
   r.desired = DesiredPoses(r.sample);
   const Clock::time_point planned = Clock::now();
 
@@ -77,7 +65,7 @@ const CycleRecord& WalkController::Cycle(Robot& robot, double t) {
   } else {
     r.fsr.setZero();
     r.sensor_positions_S.fill(Vec3::Zero());
-    r.stability = kUnmeasured;
+    r.stability = UnmeasuredStability();
   }
   const Clock::time_point end = Clock::now();
 

@@ -81,6 +81,7 @@ add_dependencies(naowalk_lcmtypes naowalk_lcmtypes_cpp)
 # project's structs and the LCM types, so it sits above the modules whose structs it translates.
 naowalk_module(lcm_io
   SOURCES
+    balance_message.cpp
     cycle_messages.cpp
     fan_out_publisher.cpp
     lcm_publisher.cpp

@@ -56,16 +56,16 @@ std::int8_t StatusOf(const stability::StabilityResult& result) {
                                : naowalk::stability_t::STATUS_UNSTABLE;
 }
 
-void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
-               const control::CycleTruth& truth, std::int64_t utime, naowalk::walk_state_t& msg) {
+void FillState(const control::CycleRecord& record, const control::CycleTruth& truth,
+               std::int64_t utime, naowalk::walk_state_t& msg) {
   const lipm::WalkSample& sample = record.sample;
   msg.utime = utime;
   msg.step = sample.step;
-  msg.step_kind = StepKind(sample.step, plan.StepCount());
+  msg.step_kind = StepKind(sample.step, record.step_count);
   msg.phase = sample.phase == lipm::Phase::kSingleSupport
                   ? naowalk::walk_state_t::PHASE_SINGLE_SUPPORT
                   : naowalk::walk_state_t::PHASE_DOUBLE_SUPPORT;
-  msg.t_step = sample.t - plan.StepStart(sample.step);
+  msg.t_step = sample.t - record.step_start_t;
   msg.support_foot = static_cast<std::int8_t>(sample.support);
   msg.num_joints = kLegJointCount;
   msg.joint_names.resize(kLegJointCount);
@@ -156,6 +156,7 @@ void FillTruth(const sim::GroundTruth& truth, std::int64_t utime, naowalk::sim_t
   Copy(truth.zmp_valid ? truth.p_W_zmp : Vec3::Zero(), msg.zmp_W);
   Copy(truth.p_W_com, msg.com_W);
   Copy(truth.v_W_com, msg.v_com_W);
+  Copy(truth.push_force_W, msg.push_force_W);
   CopyQuaternion(truth.imu.q_W_imu, msg.q_W_imu);
   Copy(truth.imu.omega_imu, msg.omega_imu);
   Copy(truth.imu.specific_force_imu, msg.specific_force_imu);

@@ -40,9 +40,11 @@ Iso3 PlanFrame(const Iso3& X_W_lsole, const Iso3& X_W_rsole) {
   return X_W_plan;
 }
 
-WalkFrameBuilder::WalkFrameBuilder(const model::UrdfModel& model, const lipm::WalkPlan& plan)
+WalkFrameBuilder::WalkFrameBuilder(const model::UrdfModel& model,
+                                   std::vector<lipm::Footstep> footsteps, int step_count)
     : model_(model),
-      plan_(plan),
+      footsteps_(std::move(footsteps)),
+      step_count_(step_count),
       torso_(model.LinkIndex("torso")),
       soles_{model.LinkIndex("l_sole"), model.LinkIndex("r_sole")},
       q_(model.joints.size(), 0.0) {
@@ -50,6 +52,11 @@ WalkFrameBuilder::WalkFrameBuilder(const model::UrdfModel& model, const lipm::Wa
     const int j = model.FindJoint(name);
     if (j >= 0) q_[static_cast<std::size_t>(j)] = angle;
   }
+}
+
+void WalkFrameBuilder::SetFootsteps(std::span<const lipm::Footstep> footsteps) {
+  footsteps_.assign(footsteps.begin(), footsteps.end());
+  footprints_.clear();
 }
 
 void WalkFrameBuilder::PlaceRobot(const naowalk::walk_state_t& state) {
@@ -77,15 +84,19 @@ const render::WalkFrame& WalkFrameBuilder::Build(const naowalk::walk_state_t& st
   const auto sole = [this](Foot foot) -> const Iso3& {
     return X_W_links_[static_cast<std::size_t>(soles_[static_cast<std::size_t>(foot)])];
   };
-  if (footprints_.empty()) {
-    const Iso3 X_W_plan = PlanFrame(sole(Foot::kLeft), sole(Foot::kRight));
-    for (const lipm::Footstep& step : plan_.Footsteps()) {
-      footprints_.push_back({step.foot, X_W_plan * Eigen::Translation3d(step.p_W)});
+  if (!X_W_plan_) X_W_plan_ = PlanFrame(sole(Foot::kLeft), sole(Foot::kRight));
+  if (footprints_.size() != footsteps_.size()) {
+    footprints_.clear();
+    for (const lipm::Footstep& step : footsteps_) {
+      Iso3 X_plan_sole = Iso3::Identity();
+      X_plan_sole.linear() = Eigen::AngleAxisd(step.yaw, Vec3::UnitZ()).toRotationMatrix();
+      X_plan_sole.translation() = step.p_W;
+      footprints_.push_back({step.foot, *X_W_plan_ * X_plan_sole});
     }
   }
   frame_.t = 1e-6 * static_cast<double>(state.utime);
   frame_.step = state.step;
-  frame_.step_count = plan_.StepCount();
+  frame_.step_count = step_count_;
   frame_.support = FootOf(state.support_foot);
   frame_.p_W_torso = X_W_links_[static_cast<std::size_t>(torso_)].translation();
   frame_.footprints = footprints_;

@@ -21,7 +21,7 @@ naowalk_module(sim
   SOURCES bullet_world.cpp multibody_constraints.cpp multibody_mass_matrix.cpp
           robot_constraint_solver.cpp joint_servo.cpp fsr_model.cpp fsr_transfer.cpp divergence.cpp ground_truth.cpp imu_model.cpp
           nao_sim.cpp robot_profile.cpp compliant_sole.cpp
-          joint_actuator.cpp
+          joint_actuator.cpp torso_push.cpp
   PUBLIC naowalk_common naowalk_model
   PRIVATE ${BULLET_LIBRARIES} tomlplusplus::tomlplusplus)
 target_include_directories(naowalk_sim SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})

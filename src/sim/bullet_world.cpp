@@ -475,6 +475,8 @@ void BulletWorld::SetJointMotor(int joint, double position_target, double veloci
   motor->Set(position_target, velocity_target, stiffness, damping, max_torque);
 }
 
+void BulletWorld::AddRootForce(const Vec3& f_W) { impl_->body->addBaseForce(ToBt(f_W)); }
+
 void BulletWorld::Step() {
   Impl& w = *impl_;
   w.world.stepSimulation(w.options.dt, 0, w.options.dt);

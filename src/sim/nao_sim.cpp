@@ -164,8 +164,11 @@ void NaoSim::Impl::UpdateTruth() {
   const MomentumState momentum = world.Momentum();
   t.p_W_com = momentum.p_W_com;
   t.v_W_com = momentum.v_W_com;
-  const Vec3 dP = (momentum.P_W - previous_momentum.P_W) / dt;
-  const Vec3 dL = (momentum.L_W - previous_momentum.L_W) / dt;
+  // The ground's share of the momentum's change: the push is not the floor's (its moment taken
+  // about the torso origin, a few mm from the root body's centre of mass where it acts).
+  const Vec3 dP = (momentum.P_W - previous_momentum.P_W) / dt - t.push_force_W;
+  const Vec3 dL =
+      (momentum.L_W - previous_momentum.L_W) / dt - t.X_W_torso.translation().cross(t.push_force_W);
   t.zmp_valid = ZmpFromMomentumRate(momentum.mass, g, momentum.p_W_com, dP, dL, t.p_W_zmp);
   previous_momentum = momentum;
 
@@ -332,6 +335,8 @@ void NaoSim::Advance(double seconds) {
         s.encoders[i] = s.world.JointPosition(s.encoder_joint[static_cast<size_t>(i)]);
       }
     }
+    s.truth.push_force_W = PushForceAt(options_.pushes, TimeS());
+    if (!s.truth.push_force_W.isZero()) s.world.AddRootForce(s.truth.push_force_W);
     s.world.Step();
     ++s.steps;
     if (const std::string reason = DivergenceReason(s.world, options_.divergence);

@@ -53,7 +53,7 @@ TEST_CASE("a divergence in the middle of a walk ends the loop at that period, wi
   loop.Add(recorder);
   const volatile std::sig_atomic_t stop = 0;
   const WalkLoopResult result =
-      loop.Run(robot, controller, plan, controller_options.cycle_s, stop, false);
+      loop.Run(robot, controller, controller_options.cycle_s, stop, false);
   INFO(result.diverged);
   CHECK_THAT(result.diverged, Catch::StartsWith("simulation diverged at t = ") &&
                                   Catch::Contains("joint LShoulderPitch turns at") &&

@@ -33,12 +33,12 @@ pids+=("$spy_pid")
 # lcm-spy scans its type jar while the replay starts: on a loaded machine it says what it found
 # seconds after tools/spy says "replaying", so both are waited for (30 s at most).
 for _ in $(seq 300); do
-  grep -q "replaying" "$work/spy.out" && grep -q "Found 5 LCM types" "$work/spy.out" && break
+  grep -q "replaying" "$work/spy.out" && grep -q "Found 6 LCM types" "$work/spy.out" && break
   kill -0 "$spy_pid" 2>/dev/null || fail "tools/spy exited early"
   sleep 0.1
 done
 grep -q "replaying" "$work/spy.out" || fail "tools/spy did not start the replay"
-grep -q "Found 5 LCM types" "$work/spy.out" || fail "lcm-spy did not find the 5 naowalk types"
+grep -q "Found 6 LCM types" "$work/spy.out" || fail "lcm-spy did not find the 6 naowalk types"
 sleep "$(( span_ms / 1000 + 2 ))"  # the replay, plus a margin
 kill -0 "$spy_pid" 2>/dev/null || fail "tools/spy died during the replay"
 kill "$spy_pid"

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/model/standing_pose.hpp"
 
 namespace naowalk::lcm_io {
@@ -51,7 +52,7 @@ TEST_CASE("the plan frame lies on the floor between the soles, along their mean 
 TEST_CASE("a frame places the logged robot and its footprints under the first stance", "[lcm_io]") {
   const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   const lipm::WalkPlan plan(lipm::WalkParams{});
-  WalkFrameBuilder builder(model, plan);
+  WalkFrameBuilder builder(model, plan.Footsteps(), plan.StepCount());
   const double yaw = std::numbers::pi / 6.0;
   const Iso3 X_W_torso = Pose(1.0, -0.5, 0.33, yaw);
   const render::WalkFrame& frame = builder.Build(StandingState(model, X_W_torso, 520000), nullptr);
@@ -83,7 +84,7 @@ TEST_CASE("a frame places the logged robot and its footprints under the first st
 TEST_CASE("the stability overlay follows the logged status", "[lcm_io]") {
   const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   const lipm::WalkPlan plan(lipm::WalkParams{});
-  WalkFrameBuilder builder(model, plan);
+  WalkFrameBuilder builder(model, plan.Footsteps(), plan.StepCount());
   const naowalk::walk_state_t state = StandingState(model, Pose(0.0, 0.0, 0.33, 0.0), 0);
   naowalk::stability_t s{};
   s.support_foot = naowalk::stability_t::FOOT_LEFT;
@@ -116,7 +117,7 @@ TEST_CASE("the stability overlay follows the logged status", "[lcm_io]") {
 TEST_CASE("a logged state the model cannot place is an input error", "[lcm_io]") {
   const model::UrdfModel model = model::LoadUrdfModel("urdf/nao.urdf");
   const lipm::WalkPlan plan(lipm::WalkParams{});
-  WalkFrameBuilder builder(model, plan);
+  WalkFrameBuilder builder(model, plan.Footsteps(), plan.StepCount());
   naowalk::walk_state_t state = StandingState(model, Pose(0.0, 0.0, 0.33, 0.0), 0);
   state.joint_names[3] = "NoSuchJoint";
   CHECK_THROWS_AS(builder.Build(state, nullptr), InputError);

@@ -16,6 +16,9 @@ struct PlanCheck {
   LegAngles q_start = LegAngles::Zero();  // IK solution at t = 0: pose B, the standing pose
 };
 
+// Knees bent, feet flat: a guess from which IK reaches the standing pose at any usable zc.
+LegAngles BentKneeGuess();
+
 // Solves IK (Levenberg-Marquardt with joint limits, warm-started from the previous sample, as the
 // controller will) at every controller cycle of the plan, from a bent-knee guess at t = 0; a
 // sample is reachable when the solution is within options.accept of p_d.

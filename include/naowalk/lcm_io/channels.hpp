@@ -15,5 +15,7 @@ inline constexpr std::string_view kStabilityChannel = "NAOWALK_STABILITY";
 inline constexpr std::string_view kTimingChannel = "NAOWALK_TIMING";
 // naowalk::sim_truth_t, every controller cycle (50 Hz): the simulation's ground truth.
 inline constexpr std::string_view kTruthChannel = "NAOWALK_TRUTH";
+// naowalk::balance_state_t, every cycle of the balance walk: its model, estimates and feedback.
+inline constexpr std::string_view kBalanceChannel = "NAOWALK_BALANCE";
 
 }  // namespace naowalk::lcm_io

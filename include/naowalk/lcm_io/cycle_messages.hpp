@@ -5,11 +5,10 @@
 
 #include <cstdint>
 
+#include "naowalk/control/cycle_record.hpp"
 #include "naowalk/control/cycle_truth.hpp"
-#include "naowalk/control/walk_controller.hpp"
 #include "naowalk/controller_timing_t.hpp"
 #include "naowalk/ik/ik_method.hpp"
-#include "naowalk/lipm/walk_plan.hpp"
 #include "naowalk/sim/ground_truth.hpp"
 #include "naowalk/sim_truth_t.hpp"
 #include "naowalk/stability/stability_margin.hpp"
@@ -25,8 +24,8 @@ std::int64_t ToUtime(double t_s);
 // the margin's sign).
 std::int8_t StatusOf(const stability::StabilityResult& result);
 
-void FillState(const control::CycleRecord& record, const lipm::WalkPlan& plan,
-               const control::CycleTruth& truth, std::int64_t utime, naowalk::walk_state_t& msg);
+void FillState(const control::CycleRecord& record, const control::CycleTruth& truth,
+               std::int64_t utime, naowalk::walk_state_t& msg);
 // Fields without a value (no CoP, no margin, not measured) are written as zeros; status says
 // which.
 void FillStability(const control::CycleRecord& record, const control::CycleTruth& truth,

@@ -4,11 +4,12 @@
 // re-render of `naowalk render` both draw through it, so the two show the same frames.
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "naowalk/lipm/walk_plan.hpp"
+#include "naowalk/lipm/footstep.hpp"
 #include "naowalk/model/urdf_model.hpp"
 #include "naowalk/render/walk_frame.hpp"
 #include "naowalk/stability_t.hpp"
@@ -23,9 +24,13 @@ Iso3 PlanFrame(const Iso3& X_W_lsole, const Iso3& X_W_rsole);
 
 class WalkFrameBuilder {
  public:
-  // model must have the links torso, l_sole and r_sole (InputError otherwise); both are kept by
-  // reference.
-  WalkFrameBuilder(const model::UrdfModel& model, const lipm::WalkPlan& plan);
+  // model must have the links torso, l_sole and r_sole (InputError otherwise) and is kept by
+  // reference; footsteps (plan frame) are drawn as footprints, step_count is the walk's steps.
+  WalkFrameBuilder(const model::UrdfModel& model, std::vector<lipm::Footstep> footsteps,
+                   int step_count);
+
+  // Replaces the footsteps (a walk that places them as it goes).
+  void SetFootsteps(std::span<const lipm::Footstep> footsteps);
 
   // The frame of one cycle: the robot placed by state's measured leg angles and torso pose, the
   // joints that are not legs at model::kNeutralUpperBody; the stability overlay from stability
@@ -42,14 +47,16 @@ class WalkFrameBuilder {
   void PlaceRobot(const naowalk::walk_state_t& state);
 
   const model::UrdfModel& model_;
-  const lipm::WalkPlan& plan_;
+  std::vector<lipm::Footstep> footsteps_;
+  int step_count_;
+  std::optional<Iso3> X_W_plan_;  // fixed by the first Build
   int torso_;
   std::array<int, 2> soles_;              // by Foot
   std::vector<double> q_;                 // rad, one per model joint
   std::vector<std::string> joint_names_;  // the names of the last state message
   std::vector<int> joint_index_;          // model joint of each of them
   std::vector<Iso3> X_W_links_;
-  std::vector<render::PlannedFootprint> footprints_;  // empty until the first Build
+  std::vector<render::PlannedFootprint> footprints_;  // footsteps_ in the world, once X_W_plan_ is
   render::WalkFrame frame_;
 };
 

@@ -101,6 +101,10 @@ class BulletWorld {
   void SetJointMotor(int joint, double position_target, double velocity_target, double stiffness,
                      double damping, double max_torque);
 
+  // Adds an external force (N, world frame) at the root body's centre of mass for the next Step
+  // only.
+  void AddRootForce(const Vec3& f_W);
+
   // One physics step of Options().dt.
   void Step();
 

@@ -41,6 +41,7 @@ struct GroundTruth {
   Vec3 p_W_zmp = Vec3::Zero();       // ZMP from the momentum rate, on z = 0, m
   Vec3 p_W_com = Vec3::Zero();       // whole-body CoM, m
   Vec3 v_W_com = Vec3::Zero();       // m/s
+  Vec3 push_force_W = Vec3::Zero();  // N, the external push on the torso in the last step
   ImuState imu;
 };
 

@@ -22,6 +22,7 @@
 #include "naowalk/sim/imu_model.hpp"
 #include "naowalk/sim/joint_actuator.hpp"
 #include "naowalk/sim/joint_servo.hpp"
+#include "naowalk/sim/torso_push.hpp"
 
 namespace naowalk::sim {
 
@@ -61,6 +62,8 @@ struct SimOptions {
   // Leg targets (SetLegTargets) are reached evenly over this time, like the NAO's joint boards
   // interpolating a command over the 20 ms control period; 0: at full fraction speed at once.
   double leg_target_spread_s = 0.02;
+  // External pushes on the torso, in simulated time (torso_push.hpp); none by default.
+  std::vector<TorsoPush> pushes;
 };
 
 // "naowalk" (RobotConstraintSolver) or "bullet" (Bullet's own), as `--solver` names the contact

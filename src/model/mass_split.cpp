@@ -1,0 +1,48 @@
+#include "naowalk/model/mass_split.hpp"
+
+#include <vector>
+
+#include "naowalk/common/nao_layout.hpp"
+#include "naowalk/model/standing_pose.hpp"
+#include "naowalk/model/urdf_kinematics.hpp"
+
+namespace naowalk::model {
+
+MassSplit SplitMass(const UrdfModel& model) {
+  std::vector<double> q(model.joints.size(), 0.0);
+  for (const auto& [name, angle] : kNeutralUpperBody) {
+    const int j = model.FindJoint(name);
+    if (j >= 0) q[static_cast<std::size_t>(j)] = angle;
+  }
+  const std::vector<Iso3> X_W_links = LinkPoses(model, Iso3::Identity(), q);
+  const Iso3 X_torso_W = X_W_links[static_cast<std::size_t>(model.LinkIndex("torso"))].inverse();
+  // A link belongs to a leg when a HipYawPitch joint lies on its way to the root.
+  const int left_hip = model.JointIndex(kLegJointNames[0]);
+  const int right_hip = model.JointIndex(kLegJointNames[kJointsPerLeg]);
+  MassSplit split;
+  double legs = 0.0;
+  Vec3 upper_moment = Vec3::Zero();
+  for (std::size_t l = 0; l < model.links.size(); ++l) {
+    const UrdfLink& link = model.links[l];
+    bool in_leg = false;
+    for (int j = link.parent_joint; j >= 0 && !in_leg;) {
+      in_leg = j == left_hip || j == right_hip;
+      j = model
+              .links[static_cast<std::size_t>(
+                  model.joints[static_cast<std::size_t>(j)].parent_link)]
+              .parent_joint;
+    }
+    const double m = link.inertial.mass;
+    split.total += m;
+    if (in_leg) {
+      legs += m;
+    } else {
+      upper_moment += m * (X_torso_W * X_W_links[l] * link.inertial.p_link_com);
+    }
+  }
+  split.leg = legs / 2.0;
+  split.p_torso_upper_com = upper_moment / (split.total - legs);
+  return split;
+}
+
+}  // namespace naowalk::model
