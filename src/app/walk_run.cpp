@@ -167,6 +167,9 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
           summary.walk_time_s > 0.0 ? (end - start).head<2>().norm() / summary.walk_time_s : 0.0;
     }
     summary.path_error_m = (end.head<2>() - Vec2(goal.x, goal.y)).norm();
+    summary.path_end_x_m = goal.x;
+    summary.path_end_y_m = goal.y;
+    summary.path_end_yaw_rad = goal.yaw;
     const Mat3& R = robot.Truth().X_W_torso.linear();
     summary.heading_error_rad = std::remainder(std::atan2(R(1, 0), R(0, 0)) - goal.yaw, 2 * M_PI);
   }

@@ -52,6 +52,9 @@ std::string SummaryJson(const WalkSummary& s) {
   number("speed_mps", s.speed_mps);
   number("path_error_m", s.path_error_m);
   number("heading_error_rad", s.heading_error_rad);
+  number("path_end_x_m", s.path_end_x_m);
+  number("path_end_y_m", s.path_end_y_m);
+  number("path_end_yaw_rad", s.path_end_yaw_rad);
   number("margin_min_m", s.margin_min_m);
   number("margin_mean_m", s.margin_mean_m);
   number("margin_positive_fraction", s.margin_positive_fraction);

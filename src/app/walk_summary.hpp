@@ -26,6 +26,9 @@ struct WalkSummary {
   double speed_mps = 0.0;
   double path_error_m = 0.0;
   double heading_error_rad = 0.0;
+  double path_end_x_m = 0.0;  // the commanded path's end (world frame): x, y, heading
+  double path_end_y_m = 0.0;
+  double path_end_yaw_rad = 0.0;
   double margin_min_m = 0.0;  // measured (FSR) margin
   double margin_mean_m = 0.0;
   double margin_positive_fraction = 0.0;  // of measured cycles

@@ -97,7 +97,6 @@ void Validate(const BalanceOptions& o) {
   within("step gain", o.step_gain, 0.0, 3.0);
   within("dcm dead band", o.dcm_dead_band, 0.0, 0.1);
   within("max step shift", o.max_step_shift, 0.0, 0.1);
-  within("state gain", o.state_gain, 0.0, 1.0);
   within("measurement delay", o.measurement_delay_s, 0.0, 0.2);
   within("command lead", o.command_lead_s, 0.0, 0.2);
   within("swing lead", o.swing_lead_s, 0.0, 0.2);
@@ -182,9 +181,7 @@ const WalkCommand& BalanceController::CommandOfStep(int step) const {
 }
 
 Vec2 BalanceController::ZmpOf(const GroundPose& sole) const {
-  // Which foot: the left sole lies at +y of the body frame, so inward is -y for it.
-  const double side = body_.Local(sole).y > 0.0 ? 1.0 : -1.0;
-  return sole.Apply({options_.zmp_forward, -side * options_.zmp_inward});
+  return sole.Apply({options_.zmp_forward, 0.0});
 }
 
 void BalanceController::BeginStep(double t) {
@@ -351,11 +348,6 @@ void BalanceController::AdjustStep(double t) {
   const double norm = error.norm();
   error = norm > options_.dcm_dead_band ? Vec2(error * (1.0 - options_.dcm_dead_band / norm))
                                         : Vec2::Zero();
-  if (options_.state_gain > 0.0) {
-    // Pull the model's capture point toward the estimate by moving its velocity.
-    cart_x_.x(1) += options_.state_gain * omega * error.x();
-    cart_y_.x(1) += options_.state_gain * omega * error.y();
-  }
   if (mode_ != Mode::kStep || touchdown_ >= 0.0 || options_.step_gain == 0.0) return;
   const double single = options_.steps.step_period_s - options_.double_support_s;
   const double tau = t - step_start_;
@@ -373,16 +365,17 @@ void BalanceController::AdjustStep(double t) {
   balance_.step_shift = Vec2(landing_.x - planned.landing.x, landing_.y - planned.landing.y);
 }
 
-GroundPose BalanceController::SwingPose(double t, double& height) const {
+GroundPose BalanceController::SwingPose(double t, double lead, double& height) const {
   const GroundPose& lifted = soles_[static_cast<std::size_t>(Other(support_))];
   height = 0.0;
   if (mode_ != Mode::kStep) return lifted;
   const double single = options_.steps.step_period_s - options_.double_support_s;
   const double tau = t - step_start_;
   if (touchdown_ >= 0.0) return landing_;
-  const double s = std::clamp(tau / single, 0.0, 1.0);
+  const double s = std::clamp((tau + lead) / single, 0.0, 1.0);
   height = options_.step_height * LiftProfile(s);
-  if (tau > single) height = -0.01 * std::min((tau - single) / 0.05, 1.0);  // reach for the floor
+  // Late: the sole reaches down for the floor, 5 mm at most.
+  if (tau > single) height = -0.005 * std::min((tau - single) / 0.05, 1.0);
   return Interpolate(lifted, landing_, Quintic(s));
 }
 
@@ -425,7 +418,7 @@ const CycleRecord& BalanceController::Cycle(Robot& robot, double t) {
   // The plan a lead ahead: the drives take about that long to follow a command.
   const double lead = options_.command_lead_s;
   double height = 0.0;
-  const GroundPose swing = SwingPose(t + options_.swing_lead_s, height);
+  const GroundPose swing = SwingPose(t, options_.swing_lead_s, height);
   Iso3 X_W_swing = swing.ToIso3();
   X_W_swing.translation().z() = height;
   const double torso_yaw =
@@ -443,13 +436,6 @@ const CycleRecord& BalanceController::Cycle(Robot& robot, double t) {
       TorsoForCenterOfMass(options_.masses, com_ahead, R_yaw, left ? support_xy : swing_xy,
                            left ? swing_xy : support_xy);
   r.desired.X_S_torso = X_S_W * TorsoTarget(torso, options_.torso_height, torso_yaw);
-  if (options_.attitude_gain > 0.0) {
-    const Mat3 R_back =
-        (Eigen::AngleAxisd(-options_.attitude_gain * balance_.estimate.roll, Vec3::UnitX()) *
-         Eigen::AngleAxisd(-options_.attitude_gain * balance_.estimate.pitch, Vec3::UnitY()))
-            .toRotationMatrix();
-    r.desired.X_S_torso.linear() = r.desired.X_S_torso.linear() * R_back;
-  }
   r.desired.X_S_swing = X_S_W * X_W_swing;
 
   r.sample.t = t;

@@ -20,6 +20,7 @@ CHANNEL_TYPES = {
     "NAOWALK_STABILITY": naowalk.stability_t,
     "NAOWALK_TIMING": naowalk.controller_timing_t,
     "NAOWALK_TRUTH": naowalk.sim_truth_t,
+    "NAOWALK_BALANCE": naowalk.balance_state_t,
 }
 
 # LCM log event: sync word, event number (int64), timestamp (int64), channel length (int32),
@@ -107,6 +108,11 @@ class WalkLog:
     def truth(self):
         """The simulation's ground truth per cycle (empty in logs written before it existed)."""
         return self.channels["NAOWALK_TRUTH"]
+
+    @property
+    def balance(self):
+        """The balance walk's model, estimates and feedback per cycle (empty for the paper's walk)."""
+        return self.channels["NAOWALK_BALANCE"]
 
     def counts(self):
         """Channel name -> number of messages (naowalk channels only)."""

@@ -98,7 +98,8 @@ class BalanceController final : public CycleController {
   void FillReference(double t);
   void AddSegment(double t0, double t1, const Vec2& p0, const Vec2& p1);
   void AdjustStep(double t);
-  GroundPose SwingPose(double t, double& height) const;
+  // The swing sole at walk time t, its progress `lead` s ahead; height: its lift, m.
+  GroundPose SwingPose(double t, double lead, double& height) const;
 
   BalanceOptions options_;
   ControllerOptions controller_;

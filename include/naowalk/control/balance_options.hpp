@@ -26,19 +26,16 @@ struct BalanceOptions {
   double shift_s = 0.4;        //   the ZMP from between the soles onto the first support sole
   double stop_s = 1.0;         // s after the closing step: the ZMP back between the soles, still
   double zmp_forward = 0.01;   // m, reference ZMP ahead of the ankle (the sole's middle is 33 mm)
-  double zmp_inward = 0.0;     // m, reference ZMP toward the other foot from the ankle
   double preview_s = 1.0;      // s of reference seen ahead by the preview controller
 
   // Feedback on the measured signals (0 switches a term off).
   double gyro_keep = 0.6;         // share of the filtered gyro kept per 10 ms (rUNSWift 0.6-0.8)
   double gyro_pitch_gain = 0.05;  // rad of support AnklePitch per rad/s of pitch rate
   double gyro_roll_gain = 0.05;   // rad of support AnkleRoll per rad/s of roll rate
-  double attitude_gain = 0.0;     // share of the IMU's roll and pitch the torso target turns back
   double step_gain = 1.0;         // share of the predicted capture-point error put into the step
   double max_step_shift = 0.04;   // m, the largest such shift along each axis
-  double dcm_dead_band = 0.03;    // m of capture-point error left to the ankles (walking alone
+  double dcm_dead_band = 0.04;    // m of capture-point error left to the ankles (walking alone
                                   // shows up to 3-4 cm: the swing leg's inertia, the drives' lag)
-  double state_gain = 0.0;        // share of the estimate's error fed back to the model per cycle
   double measurement_delay_s = 0.04;  // s the encoders lag the commands (NAO: 36-48 ms)
   double command_lead_s = 0.03;  // s the torso target is sent ahead of the plan, against that lag
   double swing_lead_s = 0.03;    // s the swing sole's target is sent ahead

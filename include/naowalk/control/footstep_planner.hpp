@@ -17,7 +17,7 @@ struct FootstepOptions {
   double max_forward = 0.08;    // m, largest forward move of B in one step
   double max_backward = 0.04;   // m
   double max_sideways = 0.08;   // m, largest sideways opening of the leading foot
-  double max_turn = 0.5;        // rad, largest opening of the leading foot's heading
+  double max_turn = 0.3;        // rad, largest opening of the leading foot's heading
   double min_width = 0.088;     // m, closest sole centres (inner edges 38 mm each, 12 mm apart)
 };
 
