@@ -4,6 +4,12 @@ namespace naowalk::sim {
 
 FootContact SummariseFootContact(std::span<const ContactPoint> contacts, int foot_link,
                                  const Iso3& X_W_sole) {
+  FootContact out = SummariseFootContact(contacts, foot_link);
+  if (out.normal_force > 0.0) out.p_S_cop = (X_W_sole.inverse() * out.p_W_cop).head<2>();
+  return out;
+}
+
+FootContact SummariseFootContact(std::span<const ContactPoint> contacts, int foot_link) {
   FootContact out;
   Vec3 weighted = Vec3::Zero();
   for (const ContactPoint& c : contacts) {
@@ -12,10 +18,7 @@ FootContact SummariseFootContact(std::span<const ContactPoint> contacts, int foo
     weighted += c.normal_force * c.p_W;
     ++out.points;
   }
-  if (out.normal_force > 0.0) {
-    out.p_W_cop = weighted / out.normal_force;  // eq. 82
-    out.p_S_cop = (X_W_sole.inverse() * out.p_W_cop).head<2>();
-  }
+  if (out.normal_force > 0.0) out.p_W_cop = weighted / out.normal_force;  // eq. 82
   return out;
 }
 

@@ -64,8 +64,10 @@ Vec3 ImuModel::Measure(const Vec3& truth, const Vec3& scale, const Vec3& bias, c
   return out;
 }
 
+bool ImuModel::SampleDue(double t) const { return !sampled_ || t + kTimeSlack >= next_sample_t_; }
+
 void ImuModel::Update(double t, const Vec3& gyro_true, const Vec3& accel_true) {
-  if (!sampled_ || t + kTimeSlack >= next_sample_t_) {
+  if (SampleDue(t)) {
     const ImuReading sample{
         t, Measure(gyro_true, gyro_scale_, gyro_bias_, options_.gyro_noise, options_.gyro_range),
         Measure(accel_true, accel_scale_, accel_bias_, options_.accel_noise, options_.accel_range)};
@@ -76,6 +78,10 @@ void ImuModel::Update(double t, const Vec3& gyro_true, const Vec3& accel_true) {
     in_flight_[(head_ + count_) % in_flight_.size()] = sample;
     ++count_;
   }
+  Deliver(t);
+}
+
+void ImuModel::Deliver(double t) {
   while (count_ > 0 && in_flight_[head_].t_s + options_.latency_s <= t + kTimeSlack) {
     reading_ = in_flight_[head_];
     head_ = (head_ + 1) % in_flight_.size();

@@ -118,7 +118,16 @@ struct NaoSim::Impl {
 
   void ResetHistory();
   void UpdateFsrs();
+  // The whole truth of the current step (the last of an Advance).
   void UpdateTruth();
+  // The part of it a later step builds on or holds: time, torso pose, the CoP and the ZMP (both
+  // kept from the last step that had them), the momentum (the ZMP's rate), the CoM.
+  void UpdateHeldTruth(const std::array<FootContact, 2>& feet);
+  // A step inside an Advance: the held truth, and the IMU's inputs when it samples now or next
+  // step. last_but_one: the next step ends the Advance (its IMU truth needs this velocity).
+  void UpdateStepTruth(bool last_but_one);
+  // The IMU's truth at the current step (velocity of the step before in previous_v_W_imu).
+  void UpdateImuTruth();
 };
 
 void NaoSim::Impl::ResetHistory() {
@@ -137,22 +146,14 @@ void NaoSim::Impl::UpdateFsrs() {
 }
 
 void NaoSim::Impl::UpdateTruth() {
-  const double dt = world.Options().dt;
-  const double g = world.Options().gravity;
   GroundTruth& t = truth;
-  t.time_s = static_cast<double>(steps) * dt;
-  t.X_W_torso = world.LinkPose(torso_link);
   const auto& contacts = world.Contacts();
-  t.total_normal_force = 0.0;
-  Vec3 weighted = Vec3::Zero();
   for (Foot foot : {Foot::kLeft, Foot::kRight}) {
     const size_t f = static_cast<size_t>(foot);
     t.X_W_sole[f] = world.LinkPose(sole_link[f]);
     t.feet[f] = SummariseFootContact(contacts, foot_body_link[f], t.X_W_sole[f]);
-    t.total_normal_force += t.feet[f].normal_force;
-    weighted += t.feet[f].normal_force * t.feet[f].p_W_cop;
   }
-  if (t.total_normal_force > 0.0) t.p_W_cop = weighted / t.total_normal_force;  // eq. 82
+  UpdateHeldTruth(t.feet);
   t.other_contact_force = 0.0;
   for (const ContactPoint& c : contacts) {
     if (c.link != foot_body_link[0] && c.link != foot_body_link[1]) {
@@ -160,6 +161,22 @@ void NaoSim::Impl::UpdateTruth() {
     }
   }
   t.self_contact_force = world.SelfContactForce();
+  UpdateImuTruth();
+}
+
+void NaoSim::Impl::UpdateHeldTruth(const std::array<FootContact, 2>& feet) {
+  const double dt = world.Options().dt;
+  const double g = world.Options().gravity;
+  GroundTruth& t = truth;
+  t.time_s = static_cast<double>(steps) * dt;
+  t.X_W_torso = world.LinkPose(torso_link);
+  t.total_normal_force = 0.0;
+  Vec3 weighted = Vec3::Zero();
+  for (const FootContact& foot : feet) {
+    t.total_normal_force += foot.normal_force;
+    weighted += foot.normal_force * foot.p_W_cop;
+  }
+  if (t.total_normal_force > 0.0) t.p_W_cop = weighted / t.total_normal_force;  // eq. 82
 
   const MomentumState momentum = world.Momentum();
   t.p_W_com = momentum.p_W_com;
@@ -171,7 +188,12 @@ void NaoSim::Impl::UpdateTruth() {
       (momentum.L_W - previous_momentum.L_W) / dt - t.X_W_torso.translation().cross(t.push_force_W);
   t.zmp_valid = ZmpFromMomentumRate(momentum.mass, g, momentum.p_W_com, dP, dL, t.p_W_zmp);
   previous_momentum = momentum;
+}
 
+void NaoSim::Impl::UpdateImuTruth() {
+  const double dt = world.Options().dt;
+  const double g = world.Options().gravity;
+  GroundTruth& t = truth;
   const Iso3 X_W_imu = world.LinkPose(imu_link);
   Vec3 omega_W;
   Vec3 v_W_imu;
@@ -183,6 +205,19 @@ void NaoSim::Impl::UpdateTruth() {
   t.imu.specific_force_imu = R_imu_W * (a_W - Vec3(0.0, 0.0, -g));
   imu.Update(t.time_s, t.imu.omega_imu, t.imu.specific_force_imu);
   previous_v_W_imu = v_W_imu;
+}
+
+void NaoSim::Impl::UpdateStepTruth(bool last_but_one) {
+  const auto& contacts = world.Contacts();
+  UpdateHeldTruth({SummariseFootContact(contacts, foot_body_link[0]),
+                   SummariseFootContact(contacts, foot_body_link[1])});
+  // The IMU's acceleration is the change of this step's velocity from the step before's.
+  const double t_next = static_cast<double>(steps + 1) * world.Options().dt;
+  if (last_but_one || imu.SampleDue(truth.time_s) || imu.SampleDue(t_next)) {
+    UpdateImuTruth();
+  } else {
+    imu.Deliver(truth.time_s);
+  }
 }
 
 NaoSim::NaoSim(const SimOptions& options) : options_(options) {
@@ -302,9 +337,12 @@ void NaoSim::Advance(double seconds) {
   const double dt = options_.dt;
   RequireInput(seconds >= 0.0, "seconds", ">= 0", seconds);
   const double steps = std::round(seconds / dt);
-  RequireInput(std::abs(steps * dt - seconds) <= 1e-6 * dt, "seconds",
-               "a whole number of physics steps of " + std::to_string(dt) + " s", seconds);
-  for (std::int64_t k = 0; k < static_cast<std::int64_t>(steps); ++k) {
+  if (!(std::abs(steps * dt - seconds) <= 1e-6 * dt)) {
+    RequireInput(false, "seconds", "a whole number of physics steps of " + std::to_string(dt) + " s",
+                 seconds);
+  }
+  const auto count = static_cast<std::int64_t>(steps);
+  for (std::int64_t k = 0; k < count; ++k) {
     for (size_t i = 0; i < s.servos.size(); ++i) {
       JointServo& servo = s.servos[i];
       servo.Advance(dt);
@@ -343,7 +381,11 @@ void NaoSim::Advance(double seconds) {
         !reason.empty()) {
       throw SimulationDiverged(TimeS(), reason);
     }
-    s.UpdateTruth();
+    if (k + 1 == count) {
+      s.UpdateTruth();
+    } else {
+      s.UpdateStepTruth(k + 2 == count);
+    }
   }
   s.UpdateFsrs();
 }

@@ -25,6 +25,29 @@ TEST_CASE("with its errors off the IMU reads the truth at once", "[sim]") {
   }
 }
 
+TEST_CASE("delivering between samples reads as updating every step", "[sim]") {
+  ImuOptions options;
+  options.sample_period_s = 0.01;
+  options.latency_s = 0.02;
+  options.gyro_noise = Vec3(0.01, 0.02, 0.03);
+  ImuModel every_step(options, kDt, 7), when_due(options, kDt, 7);
+  int samples = 0;
+  for (int k = 0; k <= 200; ++k) {
+    const Vec3 gyro(std::sin(0.1 * k), 0.0, 0.5), accel(0.0, 0.0, 9.81 + 0.01 * k);
+    every_step.Update(T(k), gyro, accel);
+    if (when_due.SampleDue(T(k))) {
+      when_due.Update(T(k), gyro, accel);
+      ++samples;
+    } else {
+      when_due.Deliver(T(k));
+    }
+    REQUIRE(when_due.Reading().t_s == every_step.Reading().t_s);
+    REQUIRE(when_due.Reading().gyro == every_step.Reading().gyro);
+    REQUIRE(when_due.Reading().accel == every_step.Reading().accel);
+  }
+  REQUIRE(samples == 21);  // 0 to 0.2 s every 10 ms
+}
+
 TEST_CASE("a step of the truth reaches the reading after the latency, on the sample grid",
           "[sim]") {
   ImuOptions options;

@@ -46,7 +46,9 @@ struct GroundTruth {
 };
 
 // Sums the contact points of one foot (those on link foot_link) into its normal force and CoP
-// (eq. 82 with the contact points as sensors), the CoP also in the sole frame X_W_sole.
+// (eq. 82 with the contact points as sensors); p_S_cop is left zero.
+FootContact SummariseFootContact(std::span<const ContactPoint> contacts, int foot_link);
+// The same with the CoP also in the sole frame X_W_sole.
 FootContact SummariseFootContact(std::span<const ContactPoint> contacts, int foot_link,
                                  const Iso3& X_W_sole);
 

@@ -39,6 +39,10 @@ class ImuModel {
   // The truth at time t (s, non-decreasing between Resets): samples it when a sample is due and
   // makes the samples whose delay has passed the reading.
   void Update(double t, const Vec3& gyro_true, const Vec3& accel_true);
+  // Whether Update at time t would take a sample; when not, Deliver(t) does all Update would.
+  bool SampleDue(double t) const;
+  // Makes the samples whose delay has passed by time t the reading, without sampling.
+  void Deliver(double t);
   // The latest sample that has reached the controller (before the first: the first sample).
   const ImuReading& Reading() const { return reading_; }
 

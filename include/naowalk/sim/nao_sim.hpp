@@ -124,6 +124,8 @@ class NaoSim : public Robot {
   std::vector<double> JointAngles() const;
 
   // The exact state after the last step (valid until the next Advance, PlaceStanding or PoseRobot).
+  // Its feet, soles, other contacts and IMU state are worked out at the end of an Advance: after
+  // SimulationDiverged those are from before it, the rest from the last sound step.
   const GroundTruth& Truth() const;
   // Torso origin below 0.2 m, or torso z axis more than 45 degrees from vertical.
   bool HasFallen() const;
