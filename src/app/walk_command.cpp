@@ -60,6 +60,7 @@ struct WalkFlags {
   std::string feedback = "on";
   double step_period = control::FootstepOptions{}.step_period_s;
   double step_height = control::BalanceOptions{}.step_height;
+  double double_support = control::BalanceOptions{}.double_support_s;
   std::vector<const CLI::Option*> balance_only;  // flags that need --controller balance
   const CLI::Option* speed_fraction_option = nullptr;
 };
@@ -97,6 +98,7 @@ void ResolveBalance(WalkFlags& f) {
   b.torso_height = f.run.walk.zc;
   b.steps.step_period_s = f.step_period;
   b.step_height = f.step_height;
+  b.double_support_s = f.double_support;
   // The fast steps need the joints' whole speed unless asked otherwise.
   if (f.speed_fraction_option->count() == 0) f.run.controller.speed_fraction = 1.0;
   b.script.clear();
@@ -268,6 +270,9 @@ void RegisterWalkCommand(CLI::App& root, int& exit_code) {
           ->capture_default_str(),
       cmd->add_option("--step-height", f->step_height,
                       "Balance walk: the swing sole's peak lift [m]")
+          ->capture_default_str(),
+      cmd->add_option("--double-support", f->double_support,
+                      "Balance walk: time of each step with both soles down [s]")
           ->capture_default_str(),
       cmd->add_option("--feedback", f->feedback,
                       "Balance walk: on, or off (no gyro, step or state feedback: open loop)")

@@ -92,7 +92,7 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
     // The controller's three-mass model from the robot's own description.
     control::BalanceOptions balance = run.balance;
     const model::MassSplit masses = model::SplitMass(robot.Model());
-    balance.masses = {masses.total, masses.leg, masses.p_torso_upper_com};
+    balance.masses = {masses.total, masses.leg, masses.p_torso_upper_com, masses.p_leg_com_offset};
     walker.balance.emplace(balance, run.controller, walker.q_start);
   }
   const std::unique_ptr<lcm_io::Publisher> publisher = MakePublisher(outputs);

@@ -36,9 +36,11 @@ TorsoPush ParsePush(std::string_view text, std::string_view flag) {
   const std::string_view time = text.substr(0, colon);
   std::string_view rest = text.substr(colon + 1);
   std::string_view duration;
-  if (const std::size_t second = rest.find(':'); second != std::string_view::npos) {
+  const std::size_t second = rest.find(':');
+  if (second != std::string_view::npos) {
     duration = rest.substr(second + 1);
     rest = rest.substr(0, second);
+    if (duration.empty()) throw InputError(form);
   }
   const std::size_t comma = rest.find(',');
   if (comma == std::string_view::npos) throw InputError(form);

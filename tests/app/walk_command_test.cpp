@@ -27,55 +27,17 @@
 #include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
 #include "render_test_support.hpp"
+#include "walk_test_support.hpp"
 
 namespace {
 
+using naowalk::testing::JsonNumber;
+using naowalk::testing::Naowalk;
+using naowalk::testing::ReadBytes;
+using naowalk::testing::ReadText;
+using naowalk::testing::Run;
 using naowalk::testing::TempDir;
-
-struct Run {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  REQUIRE(in.good());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-// Runs naowalk with args (from the source folder, where urdf/ is), capturing stdout and stderr;
-// env is prepended to the command (e.g. "PATH=/nonexistent").
-Run Naowalk(const TempDir& dir, const std::string& args, const std::string& env = "") {
-  const std::string out = dir.File("stdout.txt"), err = dir.File("stderr.txt");
-  const std::string command = "cd '" + std::string(NAOWALK_SOURCE_DIR) + "' && " + env + " '" +
-                              std::string(NAOWALK_EXE) + "' " + args + " >'" + out + "' 2>'" + err +
-                              "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, ReadText(out), ReadText(err)};
-}
-
-// A number of summary.json by key.
-double JsonNumber(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": ([-+0-9.eE]+|true|false)");
-  std::smatch match;
-  REQUIRE(std::regex_search(json, match, pattern));
-  if (match[1] == "true") return 1.0;
-  if (match[1] == "false") return 0.0;
-  return std::stod(match[1]);
-}
-
-std::string WalkArgs(const TempDir& dir, const std::string& extra) {
-  return "walk --quiet --out '" + dir.path().string() + "' --log '" + dir.File("walk.lcmlog") +
-         "' " + extra;
-}
+using naowalk::testing::WalkArgs;
 
 naowalk::Vec3 ToVec3(const double (&p)[3]) { return {p[0], p[1], p[2]}; }
 

@@ -1,7 +1,8 @@
 #pragma once
 // The robot's centre of mass from where its torso and soles are: the upper body (torso, head,
 // arms) as one mass fixed in the torso frame, each leg as one mass halfway between the torso
-// origin and its sole. Horizontal positions in any one ground-aligned frame.
+// origin and its sole, moved by a fixed offset in the torso frame (the bent knee's; mirrored in y
+// for the right leg). Horizontal positions in any one ground-aligned frame.
 
 #include "naowalk/common/types.hpp"
 
@@ -11,6 +12,7 @@ struct ThreeMassModel {
   double total = 1.0;                     // kg
   double leg = 0.0;                       // kg, each leg; 0: the torso carries all the mass
   Vec3 p_torso_upper_com = Vec3::Zero();  // m, the upper body's centre of mass, torso frame
+  Vec3 p_leg_com_offset = Vec3::Zero();   // m, the left leg's mass from its midpoint, torso frame
 
   double Upper() const { return total - 2.0 * leg; }
 };

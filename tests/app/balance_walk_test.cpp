@@ -1,0 +1,203 @@
+// End-to-end checks of `naowalk walk --controller balance` (the built executable): it walks
+// forward, turns and survives a push on both robot profiles, logs its model, estimates and
+// feedback next to the truth, and refuses bad commands. Tag [walk].
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "naowalk/balance_state_t.hpp"
+#include "naowalk/lcm_io/channels.hpp"
+#include "naowalk/lcm_io/log_reader.hpp"
+#include "naowalk/sim_truth_t.hpp"
+#include "naowalk/walk_state_t.hpp"
+#include "walk_test_support.hpp"
+
+namespace {
+
+using naowalk::testing::JsonNumber;
+using naowalk::testing::Naowalk;
+using naowalk::testing::ReadText;
+using naowalk::testing::Run;
+using naowalk::testing::TempDir;
+using naowalk::testing::WalkArgs;
+
+std::string Balance(const TempDir& dir, const std::string& extra) {
+  return WalkArgs(dir, "--controller balance --timing off " + extra);
+}
+
+// The torso's heading in the world from a truth message, rad.
+double Heading(const naowalk::sim_truth_t& t) {
+  const double w = t.q_W_torso[0], x = t.q_W_torso[1], y = t.q_W_torso[2], z = t.q_W_torso[3];
+  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+}
+
+TEST_CASE(
+    "Balance walk forward on both robots: no fall, the distance commanded, estimates logged "
+    "next to the truth",
+    "[walk]") {
+  for (const std::string robot : {"nao", "ideal"}) {
+    TempDir dir("balance-forward-" + robot);
+    const Run run = Naowalk(dir, Balance(dir, "--robot " + robot + " --vx 0.15 --steps 10"));
+    INFO(robot << ": " << run.err);
+    REQUIRE(run.exit_code == 0);
+    const std::string summary = ReadText(dir.File("summary.json"));
+    CHECK(summary.find("\"controller\": \"balance\"") != std::string::npos);
+    CHECK(JsonNumber(summary, "fell") == 0.0);
+    CHECK(JsonNumber(summary, "steps_completed") == 11);  // ten steps and the closing one
+    const double planned = JsonNumber(summary, "path_end_x_m");
+    CHECK(planned > 0.2);
+    CHECK(JsonNumber(summary, "distance_m") > 0.7 * planned);
+    CHECK(JsonNumber(summary, "path_error_m") < 0.1);
+    CHECK(JsonNumber(summary, "speed_mps") > 0.07);
+
+    using namespace naowalk::lcm_io;
+    const LogContents log = ReadLog(dir.File("walk.lcmlog"));
+    const auto balance = DecodeChannel<naowalk::balance_state_t>(log, kBalanceChannel);
+    const auto states = DecodeChannel<naowalk::walk_state_t>(log, kStateChannel);
+    const auto truth = DecodeChannel<naowalk::sim_truth_t>(log, kTruthChannel);
+    REQUIRE(balance.size() == states.size());
+    REQUIRE(balance.size() == truth.size());
+    // The estimated centre of mass follows the true one within a few cm (never equal: it comes
+    // from the encoders and the IMU through a three-mass model), and the logged truth is the
+    // truth channel's.
+    double error_sum = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < balance.size(); ++i) {
+      CHECK(balance[i].utime == truth[i].utime);
+      CHECK(balance[i].com_true_W[0] == truth[i].com_W[0]);
+      const double error = std::hypot(balance[i].torso_estimate_W[0] - truth[i].p_W_torso[0],
+                                      balance[i].torso_estimate_W[1] - truth[i].p_W_torso[1]);
+      error_sum += error;
+      largest = std::max(largest, error);
+    }
+    const double mean = error_sum / static_cast<double>(balance.size());
+    INFO("torso estimate against the truth: mean " << mean << " m, largest " << largest << " m");
+    CHECK(mean < 0.03);
+    CHECK(mean > 1e-5);
+    // Footsteps are planned ahead while walking.
+    CHECK(std::any_of(balance.begin(), balance.end(),
+                      [](const naowalk::balance_state_t& b) { return b.num_planned >= 3; }));
+  }
+}
+
+TEST_CASE("Balance walk starts from rest without the paper's sideways velocity jump", "[walk]") {
+  TempDir dir("balance-start");
+  REQUIRE(Naowalk(dir, Balance(dir, "--robot ideal --vx 0.1 --steps 4")).exit_code == 0);
+  using namespace naowalk::lcm_io;
+  const auto balance =
+      DecodeChannel<naowalk::balance_state_t>(ReadLog(dir.File("walk.lcmlog")), kBalanceChannel);
+  REQUIRE(balance.size() > 20);
+  // The model's velocity changes smoothly from zero: at most 0.05 m/s between 20 ms cycles (the
+  // paper's first step jumps to about 0.38 m/s sideways at once).
+  double v_previous = 0.0, largest_change = 0.0;
+  for (const naowalk::balance_state_t& b : balance) {
+    const double v = std::hypot(b.com_velocity_model_W[0], b.com_velocity_model_W[1]);
+    largest_change = std::max(largest_change, std::abs(v - v_previous));
+    v_previous = v;
+  }
+  CHECK(std::hypot(balance.front().com_velocity_model_W[0],
+                   balance.front().com_velocity_model_W[1]) < 0.01);
+  CHECK(largest_change < 0.05);
+}
+
+TEST_CASE("Balance walk turns on the spot as commanded", "[walk]") {
+  TempDir dir("balance-turn");
+  const Run run = Naowalk(dir, Balance(dir, "--robot ideal --vx 0 --omega 0.4 --steps 10"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  const double commanded = JsonNumber(summary, "path_end_yaw_rad");
+  CHECK(commanded > 0.6);
+  using namespace naowalk::lcm_io;
+  const auto truth =
+      DecodeChannel<naowalk::sim_truth_t>(ReadLog(dir.File("walk.lcmlog")), kTruthChannel);
+  const double turned = std::remainder(Heading(truth.back()) - Heading(truth.front()), 2 * M_PI);
+  INFO("turned " << turned << " rad of " << commanded);
+  CHECK(turned > 0.7 * commanded);
+  CHECK(turned < 1.3 * commanded);
+}
+
+TEST_CASE(
+    "A push at the torso: logged on the truth channel, survived with feedback, and it "
+    "topples the walk without it",
+    "[walk]") {
+  // 3 N s forward over 0.1 s during a single support of the walk at 0.15 m/s (the open-loop
+  // walk survives up to about 2.5 N s there).
+  const std::string push = "--robot ideal --vx 0.15 --steps 14 --push 2.65:30,0";
+  TempDir on("balance-push-on");
+  const Run with = Naowalk(on, Balance(on, push));
+  INFO(with.err);
+  CHECK(with.exit_code == 0);
+  TempDir off("balance-push-off");
+  CHECK(Naowalk(off, Balance(off, push + " --feedback off")).exit_code == 1);
+
+  using namespace naowalk::lcm_io;
+  const auto truth =
+      DecodeChannel<naowalk::sim_truth_t>(ReadLog(on.File("walk.lcmlog")), kTruthChannel);
+  REQUIRE(!truth.empty());
+  const std::int64_t start = truth.front().utime;
+  int pushed = 0;
+  for (const naowalk::sim_truth_t& t : truth) {
+    const double walk_t = 1e-6 * static_cast<double>(t.utime - start);
+    const bool during = walk_t >= 2.65 && walk_t < 2.75 - 1e-9;
+    CHECK(t.push_force_W[0] == (during ? 30.0 : 0.0));
+    CHECK(t.push_force_W[1] == 0.0);
+    pushed += during ? 1 : 0;
+  }
+  CHECK(pushed == 5);  // 0.1 s of 20 ms cycles
+}
+
+TEST_CASE("A [[command]] script in --config walks a path: forward, a turn, forward", "[walk]") {
+  TempDir dir("balance-script");
+  {
+    std::ofstream config(dir.File("path.toml"));
+    config << "controller = \"balance\"\nrobot = \"ideal\"\n"
+              "[[command]]\nsteps = 4\nvx = 0.1\n"
+              "[[command]]\nsteps = 6\nomega = 0.5236\n"
+              "[[command]]\nsteps = 4\nvx = 0.1\n";
+  }
+  const Run run = Naowalk(dir, WalkArgs(dir, "--config '" + dir.File("path.toml") + "'"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const std::string summary = ReadText(dir.File("summary.json"));
+  CHECK(JsonNumber(summary, "steps_planned") == 15);
+  CHECK(JsonNumber(summary, "path_end_yaw_rad") > 0.5);
+  CHECK(JsonNumber(summary, "path_end_y_m") > 0.02);  // the second leg goes left
+  CHECK(JsonNumber(summary, "path_error_m") < 0.1);
+}
+
+TEST_CASE("Bad balance commands: one line naming the problem, exit 2", "[walk]") {
+  TempDir dir("balance-bad");
+  struct Case {
+    std::string args;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"--controller balance --vx 0.5", "--vx must be in [-0.1, 0.3] m/s, got 0.5"},
+      {"--controller balance --vy -0.3", "--vy must be in [-0.2, 0.2] m/s"},
+      {"--controller balance --omega nan", "--omega must be finite"},
+      {"--controller balance --command 4:0.1,0", "--command must be STEPS:VX,VY,OMEGA"},
+      {"--controller balance --command 0:0.1,0,0", "command 1 steps must be in [1, 1000]"},
+      {"--controller balance --command 3:0,0,2", "command 1 omega must be in [-1, 1] rad/s"},
+      {"--controller balance --rate 70", "--rate must be 50 or 100 Hz, got 70"},
+      {"--controller balance --step-period 0.1", "step period must be in [0.15, 2]"},
+      {"--controller sideways", "--controller must be paper or balance, got 'sideways'"},
+      {"--vx 0.2", "--vx needs --controller balance"},
+      {"--push 1.0", "--push must be T:FX,FY[:DURATION]"},
+      {"--push 1.0:5,x", "--push must be T:FX,FY[:DURATION]"},
+      {"--push -1:5,0", "--push time must be >= 0 s"},
+      {"--push 1:5,0:9", "--push duration must be in (0, 5] s"},
+      {"--push 1:500,0", "--push force must be at most 200 N"},
+  };
+  for (const Case& c : cases) {
+    const Run run = Naowalk(dir, WalkArgs(dir, c.args));
+    INFO(c.args << " -> " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find(c.message) != std::string::npos);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+  }
+}
+
+}  // namespace
