@@ -3,8 +3,10 @@
 // its FSRs a constant standing load) through the default walk. Prints the median and p99 µs per
 // cycle and per part (LIPM sample, IK, measurement) for Levenberg-Marquardt and Newton-Raphson,
 // with and without measuring the stability margin; then runs the real `naowalk walk --quiet`
-// (controller and Bullet in one process) and prints its summary's cycle_us_median. Not a test:
-// it prints numbers, which depend on the machine.
+// (controller and Bullet in one process) and prints its summary's cycle_us_median. Then the same
+// for the closed-loop BalanceController (a forward walk at 0.2 m/s, 20 steps), with its median
+// against the paper controller's in the same run. Not a test: it prints numbers, which depend on
+// the machine.
 //
 // Usage: build/tests/bench/bench_control [--walks N] [--no-walk]
 
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "naowalk/common/robot.hpp"
+#include "naowalk/control/balance_controller.hpp"
 #include "naowalk/control/plan_check.hpp"
 #include "naowalk/control/walk_controller.hpp"
 #include "naowalk/lipm/walk_plan.hpp"
@@ -90,6 +93,25 @@ Samples RunIdealWalks(const naowalk::lipm::WalkPlan& plan,
   return s;
 }
 
+// `walks` balance walks (forward, 0.2 m/s, 20 steps) after one warm-up walk: cycle times, µs.
+std::vector<double> RunBalanceWalks(int walks) {
+  control::BalanceOptions options;
+  options.script = {{20, {0.2, 0.0, 0.0}}};
+  const control::ControllerOptions controller;
+  const LegAngles q_start = control::BalanceController::StandingPose(options, controller);
+  std::vector<double> cycle;
+  for (int w = -1; w < walks; ++w) {
+    IdealRobot robot(q_start);
+    control::BalanceController balance(options, controller, q_start);
+    for (int k = 0; !balance.Finished(k); ++k) {
+      const control::CycleRecord& r = balance.Cycle(robot, k * controller.cycle_s);
+      robot.Advance(controller.cycle_s);
+      if (w >= 0) cycle.push_back(r.timing.cycle_us);
+    }
+  }
+  return cycle;
+}
+
 // The real walk's summary value of `key` (a number in summary.json), or a negative value.
 double SummaryNumber(const std::string& path, const std::string& key) {
   std::ifstream in(path);
@@ -150,6 +172,18 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("('measure off' still spends its measure part on FK of the measured angles.)\n");
+  double paper_median = 0.0;
+  {
+    const Samples s = RunIdealWalks(plan, control::ControllerOptions{}, check.q_start, walks);
+    paper_median = Quantile(s.cycle, 0.5);
+  }
+  const std::vector<double> balance = RunBalanceWalks(walks);
+  std::printf(
+      "balance controller (preview control, estimator, footsteps, IK), %d walks: cycle median "
+      "%.2f us, p99 %.2f us; paper controller (lm, measure on) median %.2f us in the same run: "
+      "ratio balance / paper %.2f\n",
+      walks, Quantile(balance, 0.5), Quantile(balance, 0.99), paper_median,
+      Quantile(balance, 0.5) / paper_median);
 
   if (real_walk) {
     const std::string out = NAOWALK_BUILD_DIR "/control_bench_walk";
@@ -165,6 +199,15 @@ int main(int argc, char** argv) {
     std::printf(
         "naowalk walk --quiet (lm, measure on, with Bullet): cycle_us_median %.2f, "
         "cycle_us_p99 %.2f\n",
+        SummaryNumber(summary, "cycle_us_median"), SummaryNumber(summary, "cycle_us_p99"));
+    const std::string balance_walk = command + " --controller balance --vx 0.2 --steps 20";
+    if (std::system(balance_walk.c_str()) != 0) {
+      std::printf("naowalk walk --controller balance failed: %s\n", balance_walk.c_str());
+      return 1;
+    }
+    std::printf(
+        "naowalk walk --quiet --controller balance --vx 0.2 --steps 20 (with Bullet): "
+        "cycle_us_median %.2f, cycle_us_p99 %.2f\n",
         SummaryNumber(summary, "cycle_us_median"), SummaryNumber(summary, "cycle_us_p99"));
   }
   return 0;

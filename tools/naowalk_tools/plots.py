@@ -1,7 +1,8 @@
 """PNG plots of walk logs (matplotlib, Agg backend: no display needed).
 
 Single log: margin vs time, CoP path over the support polygons seen from above, joint tracking
-errors, planned / estimated / true torso and moving-sole positions, controller time per cycle. Several logs: overlaid margins (paper Figures 10-19) and
+errors, planned / estimated / true torso and moving-sole positions, controller time per cycle, and
+for the balance walk its model, estimates, truth and feedback. Several logs: overlaid margins (paper Figures 10-19) and
 overlaid controller times (Figures 20-21)."""
 import os
 
@@ -145,16 +146,62 @@ def plot_timing(log, path):
     return _save(fig, path)
 
 
+def plot_balance(log, path):
+    """The balance walk (NAOWALK_BALANCE), world frame, x and y against time: the reference ZMP,
+    the model's centre of mass and capture point, the estimated ones (encoders and IMU) and the
+    true ones (simulation); the command; and the feedback terms (capture-point error, step shift,
+    gyro on the support ankle), with the pushes of the truth channel shaded."""
+    b = log.balance
+    t = b.t
+    fig, axes = plt.subplots(4, 2, figsize=(12, 11), sharex=True, squeeze=False)
+    pushes = np.linalg.norm(log.truth.array("push_force_W"), axis=1) > 0 if len(log.truth) else None
+    for column, axis in enumerate("xy"):
+        for row in range(4):
+            ax = axes[row, column]
+            if pushes is not None and pushes.any():
+                ax.fill_between(log.truth.t, 0, 1, where=pushes, transform=ax.get_xaxis_transform(),
+                                color="tab:red", alpha=0.15, lw=0, label="push")
+        ax = axes[0, column]
+        ax.plot(t, b.array("zmp_reference_W")[:, column] * 1e3, lw=1.0, label="reference ZMP")
+        ax.plot(t, b.array("com_model_W")[:, column] * 1e3, lw=1.2, label="model CoM")
+        ax.plot(t, b.array("com_true_W")[:, column] * 1e3, lw=0.9, ls=":", color="k", label="true CoM")
+        ax.set_ylabel("%s [mm]" % axis)
+        ax = axes[1, column]
+        ax.plot(t, b.array("dcm_model_W")[:, column] * 1e3, lw=1.2, label="model capture point")
+        ax.plot(t, b.array("dcm_estimate_W")[:, column] * 1e3, lw=0.9, ls="--", label="estimated")
+        ax.plot(t, b.array("dcm_true_W")[:, column] * 1e3, lw=0.9, ls=":", color="k", label="true")
+        ax.set_ylabel("capture point %s [mm]" % axis)
+        ax = axes[2, column]
+        ax.plot(t, b.array("dcm_error_W")[:, column] * 1e3, lw=1.0, label="capture-point error")
+        ax.plot(t, b.array("step_shift_W")[:, column] * 1e3, lw=1.0, label="step shift")
+        ax.set_ylabel("feedback %s [mm]" % axis)
+        ax = axes[3, column]
+        ax.plot(t, b.array("command")[:, column], lw=1.0, label="command v%s [m/s]" % axis)
+        ax.set_xlabel("simulated time [s]")
+    axes[3, 0].plot(t, b.array("ankle_pitch_feedback"), lw=0.9, label="gyro on AnklePitch [rad]")
+    axes[3, 1].plot(t, b.array("ankle_roll_feedback"), lw=0.9, label="gyro on AnkleRoll [rad]")
+    axes[3, 1].plot(t, b.array("command")[:, 2], lw=1.0, label="command omega [rad/s]")
+    for ax in axes.flat:
+        ax.legend(loc="upper left", fontsize="x-small")
+    axes[0, 0].set_title("forward (x)", fontsize="medium")
+    axes[0, 1].set_title("sideways (y)", fontsize="medium")
+    return _save(fig, path)
+
+
 def plot_log(log, out_dir, joints=TRACKED_JOINTS):
-    """The five plots of one log into out_dir; returns {name: path}."""
+    """The plots of one log into out_dir (balance.png only for a balance walk); returns
+    {name: path}."""
     os.makedirs(out_dir, exist_ok=True)
-    return {
+    written = {
         "margin": plot_margin(log, os.path.join(out_dir, "margin.png")),
         "cop": plot_cop(log, os.path.join(out_dir, "cop.png")),
         "tracking": plot_tracking(log, os.path.join(out_dir, "tracking.png"), joints),
         "pose": plot_pose(log, os.path.join(out_dir, "pose.png")),
         "timing": plot_timing(log, os.path.join(out_dir, "timing.png")),
     }
+    if len(log.balance):
+        written["balance"] = plot_balance(log, os.path.join(out_dir, "balance.png"))
+    return written
 
 
 def _walk_start(log):
