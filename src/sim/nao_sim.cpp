@@ -338,8 +338,8 @@ void NaoSim::Advance(double seconds) {
   RequireInput(seconds >= 0.0, "seconds", ">= 0", seconds);
   const double steps = std::round(seconds / dt);
   if (!(std::abs(steps * dt - seconds) <= 1e-6 * dt)) {
-    RequireInput(false, "seconds", "a whole number of physics steps of " + std::to_string(dt) + " s",
-                 seconds);
+    RequireInput(false, "seconds",
+                 "a whole number of physics steps of " + std::to_string(dt) + " s", seconds);
   }
   const auto count = static_cast<std::int64_t>(steps);
   for (std::int64_t k = 0; k < count; ++k) {
