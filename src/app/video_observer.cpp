@@ -9,7 +9,7 @@ VideoObserver::VideoObserver(const render::WalkVideoOptions& options, const mode
                              const std::vector<lipm::Footstep>& footsteps, int step_count)
     : model_(model),
       footsteps_(footsteps),
-      video_(OpenWalkVideo(options)),
+      video_(OpenBackgroundWalkVideo(options)),
       frames_(model, footsteps, step_count) {}
 
 void VideoObserver::OnCycle(const WalkCycle& cycle) {

@@ -1,7 +1,7 @@
 #pragma once
 // The walk's video as an observer: the cycles a frame shows are turned into the messages the log
 // carries and drawn from them (lcm_io::WalkFrameBuilder), exactly as `naowalk render` redraws
-// the log.
+// the log. The drawing and encoding run on a worker thread beside the walk.
 
 #include <memory>
 #include <vector>
@@ -9,7 +9,7 @@
 #include "naowalk/lcm_io/walk_frame_builder.hpp"
 #include "naowalk/lipm/footstep.hpp"
 #include "naowalk/model/urdf_model.hpp"
-#include "naowalk/render/walk_video.hpp"
+#include "naowalk/render/background_walk_video.hpp"
 #include "naowalk/stability_t.hpp"
 #include "naowalk/walk_state_t.hpp"
 #include "walk_observer.hpp"
@@ -24,13 +24,13 @@ class VideoObserver : public WalkObserver {
                 const std::vector<lipm::Footstep>& footsteps, int step_count);
 
   void OnCycle(const WalkCycle& cycle) override;
-  // Finishes the video.
+  // Finishes the video (the queued frames first; the destructor does too, without reporting).
   void OnWalkEnd() override;
 
  private:
   const model::UrdfModel& model_;
   const std::vector<lipm::Footstep>& footsteps_;
-  std::unique_ptr<render::WalkVideo> video_;
+  std::unique_ptr<render::BackgroundWalkVideo> video_;
   lcm_io::WalkFrameBuilder frames_;
   std::size_t shown_footsteps_ = 0;  // footsteps_.size() when frames_ last took them
   naowalk::walk_state_t state_;

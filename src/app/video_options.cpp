@@ -36,12 +36,26 @@ render::WalkVideoOptions ToWalkVideoOptions(const VideoFlags& f, double stream_p
   return v;
 }
 
-std::unique_ptr<render::WalkVideo> OpenWalkVideo(const render::WalkVideoOptions& options) {
+namespace {
+
+template <typename Video>
+std::unique_ptr<Video> Open(const render::WalkVideoOptions& options) {
   try {
-    return std::make_unique<render::WalkVideo>(options);
+    return std::make_unique<Video>(options);
   } catch (const render::RenderError& e) {
     throw InputError(e.what());
   }
+}
+
+}  // namespace
+
+std::unique_ptr<render::WalkVideo> OpenWalkVideo(const render::WalkVideoOptions& options) {
+  return Open<render::WalkVideo>(options);
+}
+
+std::unique_ptr<render::BackgroundWalkVideo> OpenBackgroundWalkVideo(
+    const render::WalkVideoOptions& options) {
+  return Open<render::BackgroundWalkVideo>(options);
 }
 
 }  // namespace naowalk::app

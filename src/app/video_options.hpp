@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "naowalk/render/background_walk_video.hpp"
 #include "naowalk/render/walk_video.hpp"
 
 namespace naowalk::app {
@@ -30,5 +31,8 @@ render::WalkVideoOptions ToWalkVideoOptions(const VideoFlags& flags, double stre
 
 // Opens the recorder; an ffmpeg or OSMesa that cannot start is the user's setup: InputError.
 std::unique_ptr<render::WalkVideo> OpenWalkVideo(const render::WalkVideoOptions& options);
+// The same, drawing on a worker thread.
+std::unique_ptr<render::BackgroundWalkVideo> OpenBackgroundWalkVideo(
+    const render::WalkVideoOptions& options);
 
 }  // namespace naowalk::app

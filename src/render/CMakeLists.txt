@@ -3,12 +3,15 @@
 # Bullet.
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(libpng REQUIRED IMPORTED_TARGET libpng)
+find_package(Threads REQUIRED)  # BackgroundWalkVideo's worker
 naowalk_module(render
   SOURCES
+    background_walk_video.cpp
     bitmap_font.cpp
     camera.cpp
     colour.cpp
     frame_dir_writer.cpp
+    frame_schedule.cpp
     image.cpp
     offscreen_renderer.cpp
     png_writer.cpp
@@ -19,5 +22,5 @@ naowalk_module(render
     video_writer.cpp
     walk_frame.cpp
     walk_video.cpp
-  PUBLIC naowalk_common naowalk_model
+  PUBLIC naowalk_common naowalk_model Threads::Threads
   PRIVATE PkgConfig::osmesa PkgConfig::libpng)

@@ -1,7 +1,6 @@
 #include "naowalk/render/walk_video.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <string>
 
 #include "naowalk/common/error.hpp"
 #include "naowalk/render/robot_scene.hpp"
@@ -10,15 +9,7 @@ namespace naowalk::render {
 
 namespace {
 
-// Output frames closer than this (in frames) to an offered frame's hold boundary count as
-// outside it, so times built from whole control cycles round the same way every time.
-constexpr double kFrameTolerance = 1e-6;
-
 RenderOptions ToRenderOptions(const WalkVideoOptions& options) {
-  RequireInput(std::isfinite(options.fps) && options.fps > 0.0 && options.fps <= 1000.0,
-               "video fps", "in (0, 1000] frames per second", options.fps);
-  RequireInput(std::isfinite(options.stream_period) && options.stream_period > 0.0, "stream period",
-               "finite and > 0 s", options.stream_period);
   if (options.video_path.empty() && options.frames_dir.empty()) {
     throw InputError("a walk video needs an output: a video file or a frames directory");
   }
@@ -33,7 +24,9 @@ RenderOptions ToRenderOptions(const WalkVideoOptions& options) {
 }  // namespace
 
 WalkVideo::WalkVideo(const WalkVideoOptions& options)
-    : options_(options), renderer_(ToRenderOptions(options)) {
+    : options_(options),
+      schedule_(options.fps, options.stream_period),
+      renderer_(ToRenderOptions(options)) {
   Validate(FollowTorso(options_.camera, Vec3::Zero()));
   if (!options_.frames_dir.empty()) frames_.emplace(options_.frames_dir);
   if (!options_.video_path.empty()) {
@@ -47,13 +40,7 @@ WalkVideo::WalkVideo(const WalkVideoOptions& options)
 
 WalkVideo::~WalkVideo() = default;
 
-int WalkVideo::FramesDue(double t) const {
-  const double t_first = t_first_.value_or(t);
-  const double frames_until = (t - t_first + options_.stream_period) * options_.fps;
-  // Output frame 0 (at t_first) always falls in the first offered frame's hold.
-  const int total = std::max(1, static_cast<int>(std::ceil(frames_until - kFrameTolerance)));
-  return std::max(0, total - frames_written_);
-}
+int WalkVideo::FramesDue(double t) const { return schedule_.Due(t); }
 
 void WalkVideo::AddFrame(const model::UrdfModel& model, std::span<const Iso3> X_W_links,
                          const WalkFrame& frame) {
@@ -62,13 +49,7 @@ void WalkVideo::AddFrame(const model::UrdfModel& model, std::span<const Iso3> X_
   RequireInput(X_W_links.size() == model.links.size(), "robot link pose count",
                "the model's link count " + std::to_string(model.links.size()),
                static_cast<double>(X_W_links.size()));
-  if (t_first_) {
-    RequireInput(frame.t >= t_last_, "walk frame time",
-                 "at or after the previous frame's " + std::to_string(t_last_) + " s", frame.t);
-  }
-  const int due = FramesDue(frame.t);
-  if (!t_first_) t_first_ = frame.t;
-  t_last_ = frame.t;
+  const int due = schedule_.Take(frame.t);
   if (due == 0) return;
   scene_.shapes.clear();
   AddRobotShapes(model, X_W_links, scene_.shapes);

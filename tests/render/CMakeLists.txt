@@ -1,5 +1,6 @@
 naowalk_module_test(render
   SOURCES
+    background_walk_video_test.cpp
     bitmap_font_test.cpp
     camera_test.cpp
     colour_test.cpp

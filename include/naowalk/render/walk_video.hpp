@@ -11,6 +11,7 @@
 #include "naowalk/common/types.hpp"
 #include "naowalk/model/urdf_model.hpp"
 #include "naowalk/render/frame_dir_writer.hpp"
+#include "naowalk/render/frame_schedule.hpp"
 #include "naowalk/render/offscreen_renderer.hpp"
 #include "naowalk/render/video_writer.hpp"
 #include "naowalk/render/walk_frame.hpp"
@@ -70,12 +71,11 @@ class WalkVideo {
 
  private:
   WalkVideoOptions options_;
+  FrameSchedule schedule_;
   OffscreenRenderer renderer_;
   std::optional<FrameDirWriter> frames_;
   std::unique_ptr<VideoWriter> video_;
-  Scene scene_;                    // reused from frame to frame
-  std::optional<double> t_first_;  // s, time of the first offered frame
-  double t_last_ = 0.0;            // s, time of the latest offered frame
+  Scene scene_;  // reused from frame to frame
   int frames_written_ = 0;
   int frames_rendered_ = 0;
   bool closed_ = false;
