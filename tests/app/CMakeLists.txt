@@ -17,7 +17,7 @@ target_compile_definitions(test_app PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
 add_dependencies(test_app naowalk)
 
 # `naowalk walk` end to end (Catch2 running the built executable): tag and label "walk".
-naowalk_module_test(walk SOURCES walk_command_test.cpp balance_walk_test.cpp DEPS naowalk_lcm_io naowalk_render LABELS app)
+naowalk_module_test(walk SOURCES walk_command_test.cpp balance_walk_test.cpp walk_video_end_test.cpp DEPS naowalk_lcm_io naowalk_render LABELS app)
 target_include_directories(test_walk PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
 target_compile_definitions(test_walk PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
                                              NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
