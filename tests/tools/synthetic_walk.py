@@ -215,5 +215,6 @@ def write(path, seed=3):
     result.update(cycles=cycles, max_aos=max_aos,
                   counts={"NAOWALK_PARAMS": 1, "NAOWALK_STATE": cycles, "NAOWALK_STABILITY": cycles,
                           "NAOWALK_TIMING": cycles,
-                          "NAOWALK_TRUTH": 0})  # no ground truth: a log like a real robot's
+                          "NAOWALK_TRUTH": 0,  # no ground truth: a log like a real robot's
+                          "NAOWALK_BALANCE": 0})  # the paper's walk
     return result

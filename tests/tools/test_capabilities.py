@@ -5,6 +5,7 @@ line."""
 import json
 import os
 
+import naowalk
 import pytest
 
 from conftest import assert_refused, run_tool
@@ -49,7 +50,8 @@ def test_the_table_holds_what_the_walks_measured(naowalk_walk, tmp_path):
     # The push is centred in the single support of step PUSH_STEP of the unpushed walk.
     state = logreader.read_log(str(walks / "push_base" / "walk.lcmlog")).state
     t = state.t - state.t[0]
-    single = (state.array("step") == capabilities.PUSH_STEP) & (state.array("phase") == 2)
+    single = ((state.array("step") == capabilities.PUSH_STEP)
+              & (state.array("phase") == naowalk.walk_state_t.PHASE_SINGLE_SUPPORT))
     middle = row["push_time_s"] + capabilities.PUSH_DURATION_S / 2
     assert t[single][0] <= row["push_time_s"] and middle + capabilities.PUSH_DURATION_S / 2 <= t[single][-1] + 0.02
     for direction, result in row["pushes"].items():

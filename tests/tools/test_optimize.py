@@ -125,10 +125,10 @@ walk = { urdf = "/nonexistent/nao.urdf" }
 
 [[candidate]]
 sx = 0.04
-walk = { realtime = true }
+walk = { realtime = true, steps = 6 }
 """)
     out = str(tmp_path / "out")
-    result = run_tool("optimize", search, *TINY, "--timeout", "2.5", "--address", ray_cluster.address,
+    result = run_tool("optimize", search, *TINY, "--timeout", "6", "--address", ray_cluster.address,
                       "--out", out, timeout=600)
     assert result.returncode == 0, (result.stdout, result.stderr)
     rows = _rows(out)
@@ -136,7 +136,8 @@ walk = { realtime = true }
     assert (missing["source"], missing["outcome"], missing["failed"], float(missing["value"])) == \
         ("given", "bad input", "1", -1.0)
     assert "/nonexistent/nao.urdf" in missing["error"]
-    # --realtime paces the 4 s walk to the wall clock: killed at the 2.5 s timeout.
+    # --realtime paces the 13 s walk (6 steps, the holds) to the wall clock: killed at the 6 s
+    # timeout, which the other walks (about 0.3 s each) keep well inside on a loaded machine.
     assert (paced["source"], paced["outcome"], paced["failed"], float(paced["value"])) == ("given", "hung", "1", -1.0)
     assert float(paced["sx"]) == 0.04
     assert all(r["outcome"] == "walked" for r in rows[2:])

@@ -23,6 +23,7 @@ import os
 import subprocess
 import tempfile
 
+import naowalk
 import numpy as np
 
 from . import logreader, runner
@@ -84,7 +85,7 @@ def push_time(folder):
     """Walk time (s) at which a 0.1 s push is centred in step PUSH_STEP's single support."""
     state = logreader.read_log(os.path.join(folder, "walk.lcmlog")).state
     step, phase, t = state.array("step"), state.array("phase"), state.t
-    single = (step == PUSH_STEP) & (phase == 2)
+    single = (step == PUSH_STEP) & (phase == naowalk.walk_state_t.PHASE_SINGLE_SUPPORT)
     if not single.any():
         raise ToolError("the push walk in %s never reached the single support of step %d"
                         % (folder, PUSH_STEP))
