@@ -1,23 +1,17 @@
 #include "naowalk/control/balance_controller.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "naowalk/common/error.hpp"
+#include "naowalk/control/cycle_steps.hpp"
 #include "naowalk/control/plan_check.hpp"
 #include "naowalk/control/pose_tolerance.hpp"
 
 namespace naowalk::control {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MicrosecondsBetween(Clock::time_point from, Clock::time_point to) {
-  return std::chrono::duration<double, std::micro>(to - from).count();
-}
 
 // The swing sole's progress: zero velocity and acceleration at lift-off and touchdown.
 double Quintic(double s) { return s * s * s * (10.0 - 15.0 * s + 6.0 * s * s); }
@@ -381,7 +375,7 @@ GroundPose BalanceController::SwingPose(double t, double lead, double& height) c
 
 const CycleRecord& BalanceController::Cycle(Robot& robot, double t) {
   CycleRecord& r = record_;
-  const Clock::time_point start = Clock::now();
+  const CycleClock::time_point start = CycleClock::now();
   const double dt = controller_.cycle_s;
   r.q_warm = robot.ReferenceLegAngles();
   r.q_measured = robot.MeasuredLegAngles();
@@ -412,7 +406,7 @@ const CycleRecord& BalanceController::Cycle(Robot& robot, double t) {
   balance_.body = body_;
   balance_.support = support_sole;
   balance_.landing = landing_;
-  const Clock::time_point planned = Clock::now();
+  const CycleClock::time_point planned = CycleClock::now();
 
   // Targets in the support sole's frame.
   // The plan a lead ahead: the drives take about that long to follow a command.
@@ -453,16 +447,7 @@ const CycleRecord& BalanceController::Cycle(Robot& robot, double t) {
   r.step_start_t = mode_ == Mode::kStep ? step_start_ : t;
   r.step_count = step_count_;
 
-  r.ik = ik_.Solve(support_, r.desired.X_S_torso, r.desired.X_S_swing, r.q_warm,
-                   controller_.ik_method, controller_.ik);
-  r.ik_errors = ComputePoseErrors(r.desired, kinematics::FootToFootFk(support_, r.ik.q));
-  r.ik_ok = r.ik.status == ik::IkStatus::kConverged || Within(r.ik_errors, controller_.accept);
-  if (r.ik_ok) {
-    last_good_ = r.ik.q;
-  } else {
-    ++r.ik_failures;
-  }
-  r.q_command = last_good_;
+  SolveTargets(ik_, support_, controller_, last_good_, r);
   // The ankle strategy: the filtered gyro turns the support ankle against the torso's rotation.
   const double keep = std::pow(options_.gyro_keep, dt / 0.01);
   gyro_filtered_ = keep * gyro_filtered_ + (1.0 - keep) * r.imu.gyro.head<2>();
@@ -474,20 +459,10 @@ const CycleRecord& BalanceController::Cycle(Robot& robot, double t) {
   const kinematics::JointLimits& limits = kinematics::LegJointLimits();
   r.q_command = r.q_command.cwiseMax(limits.lower).cwiseMin(limits.upper);
   robot.SetLegTargets(r.q_command, controller_.speed_fraction);
-  const Clock::time_point solved = Clock::now();
+  const CycleClock::time_point solved = CycleClock::now();
 
-  r.measured_fk = kinematics::FootToFootFk(support_, r.q_measured);
-  if (controller_.measure) {
-    const Iso3 X_S_swing = controller_.angles == AngleSource::kReference
-                               ? kinematics::FootToFootFk(support_, r.q_warm).X_S_swing
-                               : r.measured_fk.X_S_swing;
-    r.sensor_positions_S = stability::SensorPositions(support_, X_S_swing);
-    r.stability = stability::Measure(r.sensor_positions_S, r.fsr, controller_.stability);
-  } else {
-    r.sensor_positions_S.fill(Vec3::Zero());
-    r.stability = UnmeasuredStability();
-  }
-  const Clock::time_point end = Clock::now();
+  MeasureCycle(support_, controller_, r);
+  const CycleClock::time_point end = CycleClock::now();
   if (controller_.time_cycles) {
     r.timing = {MicrosecondsBetween(start, planned), MicrosecondsBetween(planned, solved),
                 MicrosecondsBetween(solved, end), MicrosecondsBetween(start, end)};

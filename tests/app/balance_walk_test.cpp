@@ -170,11 +170,7 @@ TEST_CASE("A [[command]] script in --config walks a path: forward, a turn, forwa
 
 TEST_CASE("Bad balance commands: one line naming the problem, exit 2", "[walk]") {
   TempDir dir("balance-bad");
-  struct Case {
-    std::string args;
-    std::string message;
-  };
-  const Case cases[] = {
+  const naowalk::testing::RefusedWalk cases[] = {
       {"--controller balance --vx 0.5", "--vx must be in [-0.1, 0.3] m/s, got 0.5"},
       {"--controller balance --vy -0.3", "--vy must be in [-0.2, 0.2] m/s"},
       {"--controller balance --omega nan", "--omega must be finite"},
@@ -191,13 +187,7 @@ TEST_CASE("Bad balance commands: one line naming the problem, exit 2", "[walk]")
       {"--push 1:5,0:9", "--push duration must be in (0, 5] s"},
       {"--push 1:500,0", "--push force must be at most 200 N"},
   };
-  for (const Case& c : cases) {
-    const Run run = Naowalk(dir, WalkArgs(dir, c.args));
-    INFO(c.args << " -> " << run.err);
-    CHECK(run.exit_code == 2);
-    CHECK(run.err.find(c.message) != std::string::npos);
-    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
-  }
+  naowalk::testing::CheckRefused(dir, cases);
 }
 
 }  // namespace

@@ -532,11 +532,7 @@ TEST_CASE("Same flags and seed give a byte-identical log", "[walk]") {
 
 TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
   TempDir dir("walk-bad");
-  struct Case {
-    std::string args;
-    std::string message;
-  };
-  const Case cases[] = {
+  const naowalk::testing::RefusedWalk cases[] = {
       {"--zc 0.34", "unreachable"},
       {"--sy 0.03", "the soles overlap by 16 mm"},
       {"--ts -1", "ts must be"},
@@ -561,13 +557,7 @@ TEST_CASE("Bad input: one line naming the problem, exit 2", "[walk]") {
       {"--robot-file /nonexistent/nao.toml", "/nonexistent/nao.toml: cannot be read"},
       {"--robot ideal --robot-file urdf/nao-robot.toml", "goes with --robot nao"},
   };
-  for (const Case& c : cases) {
-    const Run run = Naowalk(dir, WalkArgs(dir, c.args));
-    INFO(c.args << " -> " << run.err);
-    CHECK(run.exit_code == 2);
-    CHECK(run.err.find(c.message) != std::string::npos);
-    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
-  }
+  naowalk::testing::CheckRefused(dir, cases);
 }
 
 TEST_CASE("Video errors: a missing ffmpeg or an unwritable path is one clear line; the log reads",

@@ -3,6 +3,7 @@
 // folder with its output captured, and read what it wrote.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cstdlib>
 #include <fstream>
@@ -58,6 +59,24 @@ inline double JsonNumber(const std::string& json, const std::string& key) {
 inline std::string WalkArgs(const TempDir& dir, const std::string& extra) {
   return "walk --quiet --out '" + dir.path().string() + "' --log '" + dir.File("walk.lcmlog") +
          "' " + extra;
+}
+
+// A walk whose flags are bad: exit 2 and one line on stderr holding message.
+struct RefusedWalk {
+  std::string args;
+  std::string message;
+};
+
+// Runs `naowalk walk` with each case's flags and checks that it is refused with its message.
+template <std::size_t N>
+void CheckRefused(const TempDir& dir, const RefusedWalk (&cases)[N]) {
+  for (const RefusedWalk& c : cases) {
+    const Run run = Naowalk(dir, WalkArgs(dir, c.args));
+    INFO(c.args << " -> " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.err.find(c.message) != std::string::npos);
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+  }
 }
 
 }  // namespace naowalk::testing
