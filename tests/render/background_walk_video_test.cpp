@@ -107,16 +107,24 @@ TEST_CASE(
     "[render]") {
   const naowalk::testing::TempDir dir("background-video-png");
   ReusedBuffers stream;
-  WalkVideo direct(SmallFrames(dir.File("direct")));
+  // One after the other: the walk draws with one renderer at a time.
+  std::vector<int> direct_due;
+  {
+    WalkVideo direct(SmallFrames(dir.File("direct")));
+    for (int i = 0; i < 40; ++i) {
+      const WalkFrame& frame = stream.Frame(i);
+      direct_due.push_back(direct.FramesDue(frame.t));
+      direct.AddFrame(stream.model(), stream.LinkPoses(), frame);
+    }
+    direct.Close();
+  }
   {
     BackgroundWalkVideo background(SmallFrames(dir.File("background")), 2);
     for (int i = 0; i < 40; ++i) {
       const WalkFrame& frame = stream.Frame(i);
-      CHECK(background.FramesDue(frame.t) == direct.FramesDue(frame.t));
-      direct.AddFrame(stream.model(), stream.LinkPoses(), frame);
+      CHECK(background.FramesDue(frame.t) == direct_due[static_cast<size_t>(i)]);
       background.AddFrame(stream.model(), stream.LinkPoses(), frame);
     }
-    direct.Close();
     background.Close();
   }
   const std::vector<std::string> names = FileNames(dir.File("direct"));
