@@ -12,6 +12,7 @@
 #include "naowalk/lcm_io/channels.hpp"
 #include "naowalk/lcm_io/log_reader.hpp"
 #include "naowalk/sim_truth_t.hpp"
+#include "naowalk/walk_params_t.hpp"
 #include "naowalk/walk_state_t.hpp"
 #include "walk_test_support.hpp"
 
@@ -100,6 +101,27 @@ TEST_CASE("Balance walk starts from rest without the paper's sideways velocity j
   CHECK(std::hypot(balance.front().com_velocity_model_W[0],
                    balance.front().com_velocity_model_W[1]) < 0.01);
   CHECK(largest_change < 0.05);
+}
+
+TEST_CASE("Balance walk at --rate 100: a cycle every 10 ms, logged as such, and it walks",
+          "[walk]") {
+  TempDir dir("balance-rate");
+  const Run run = Naowalk(dir, Balance(dir, "--robot ideal --rate 100 --vx 0.15 --steps 6"));
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  using namespace naowalk::lcm_io;
+  const LogContents log = ReadLog(dir.File("walk.lcmlog"));
+  const auto params = DecodeChannel<naowalk::walk_params_t>(log, kParamsChannel);
+  REQUIRE(params.size() == 1);
+  CHECK(params.front().control_period == 0.01);
+  const auto states = DecodeChannel<naowalk::walk_state_t>(log, kStateChannel);
+  REQUIRE(states.size() > 100);
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    CHECK(states[i].utime - states[i - 1].utime == 10000);
+  }
+  const std::string summary = ReadText(dir.File("summary.json"));
+  CHECK(JsonNumber(summary, "fell") == 0.0);
+  CHECK(JsonNumber(summary, "cycles") == static_cast<double>(states.size()));
 }
 
 TEST_CASE("Balance walk turns on the spot as commanded", "[walk]") {
