@@ -153,8 +153,7 @@ BalanceController::BalanceController(const BalanceOptions& options,
   GroundPose body;
   for (int step = 0; step < step_count_; ++step) {
     const Foot swing = step % 2 == 0 ? Other(support_) : support_;
-    body = step + 1 < step_count_ ? NextStep(body, swing, CommandOfStep(step), options_.steps).body
-                                  : body;
+    body = PlanStep(step, body, swing).body;
   }
   commanded_end_ = body;
   // At rest over the start stance: the torso over the soles' midpoint.
@@ -170,6 +169,11 @@ BalanceController::BalanceController(const BalanceOptions& options,
   reference_y_.assign(preview_.PreviewGains().size(), 0.0);
 }
 
+PlannedStep BalanceController::PlanStep(int step, const GroundPose& body, Foot swing) const {
+  return step + 1 < step_count_ ? NextStep(body, swing, CommandOfStep(step), options_.steps)
+                                : ClosingStep(body, swing, options_.steps);
+}
+
 const WalkCommand& BalanceController::CommandOfStep(int step) const {
   return step_commands_[static_cast<std::size_t>(std::clamp(step, 0, step_count_ - 1))];
 }
@@ -183,10 +187,9 @@ void BalanceController::BeginStep(double t) {
   step_start_ = t;
   touchdown_ = -1.0;
   const Foot swing = Other(support_);
-  const PlannedStep planned = step_ + 1 < step_count_
-                                  ? NextStep(body_, swing, CommandOfStep(step_), options_.steps)
-                                  : ClosingStep(body_, swing, options_.steps);
+  const PlannedStep planned = PlanStep(step_, body_, swing);
   body_ = planned.body;
+  planned_landing_ = planned.landing;
   landing_ = planned.landing;
   balance_.step_shift.setZero();
 }
@@ -255,10 +258,7 @@ void BalanceController::FillReference(double t) {
       AddSegment(shift_begin, options_.start_s, middle,
                  ZmpOf(soles[static_cast<std::size_t>(support)]));
       begin = options_.start_s;
-      const PlannedStep first =
-          step + 1 < step_count_
-              ? NextStep(body, Other(support), CommandOfStep(step), options_.steps)
-              : ClosingStep(body, Other(support), options_.steps);
+      const PlannedStep first = PlanStep(step, body, Other(support));
       body = first.body;
       landing = first.landing;
       break;
@@ -297,10 +297,7 @@ void BalanceController::FillReference(double t) {
         break;
       }
       if (mode_ == Mode::kStep || begin > options_.start_s + 1e-9) {
-        const PlannedStep next =
-            step + 1 < step_count_
-                ? NextStep(body, Other(support), CommandOfStep(step), options_.steps)
-                : ClosingStep(body, Other(support), options_.steps);
+        const PlannedStep next = PlanStep(step, body, Other(support));
         body = next.body;
         landing = next.landing;
       }
@@ -350,13 +347,10 @@ void BalanceController::AdjustStep(double t) {
   const Vec2 predicted = error * std::exp(omega * std::max(single - tau, 0.0));
   Vec2 shift = options_.step_gain * predicted;
   shift = shift.cwiseMax(-options_.max_step_shift).cwiseMin(options_.max_step_shift);
-  const Foot swing = Other(support_);
-  const PlannedStep planned = step_ + 1 < step_count_
-                                  ? NextStep(body_, swing, CommandOfStep(step_), options_.steps)
-                                  : ClosingStep(body_, swing, options_.steps);
-  landing_ = AdjustLanding(planned.landing, shift, soles_[static_cast<std::size_t>(support_)],
-                           swing, options_.steps);
-  balance_.step_shift = Vec2(landing_.x - planned.landing.x, landing_.y - planned.landing.y);
+  // The step's own plan: body_ is already the body frame after this step.
+  landing_ = AdjustLanding(planned_landing_, shift, soles_[static_cast<std::size_t>(support_)],
+                           Other(support_), options_.steps);
+  balance_.step_shift = Vec2(landing_.x - planned_landing_.x, landing_.y - planned_landing_.y);
 }
 
 GroundPose BalanceController::SwingPose(double t, double lead, double& height) const {

@@ -92,6 +92,8 @@ class BalanceController final : public CycleController {
   };
 
   const WalkCommand& CommandOfStep(int step) const;
+  // Step `step` of `swing` from body frame `body`: a commanded step, or the closing one.
+  PlannedStep PlanStep(int step, const GroundPose& body, Foot swing) const;
   Vec2 ZmpOf(const GroundPose& sole) const;
   void BeginStep(double t);
   void UpdatePhase(double t, const FsrForces& fsr);
@@ -119,9 +121,10 @@ class BalanceController final : public CycleController {
   double step_start_ = 0.0;  // s, walk time of the current step's start (kStop: its start)
   double touchdown_ = -1.0;  // s of step time the swing ended; < 0 while it swings
   Foot support_ = Foot::kLeft;
-  GroundPose soles_[2];  // where each sole rests (the swing sole: where it lifted off)
-  GroundPose landing_;   // the current step's planned landing
-  GroundPose body_;      // the commanded body frame after the current step
+  GroundPose soles_[2];         // where each sole rests (the swing sole: where it lifted off)
+  GroundPose planned_landing_;  // the current step's landing as planned
+  GroundPose landing_;          // and as adjusted
+  GroundPose body_;             // the commanded body frame after the current step
   GroundPose commanded_end_;
   CartTableState cart_x_, cart_y_;
   std::vector<Vec2> dcm_history_;  // the model's capture point, a ring over the delay
