@@ -140,15 +140,14 @@ void Resolve(WalkFlags& f) {
   RequireInput(transfer.hysteresis >= 0.0 && transfer.hysteresis <= 0.5, "--fsr-hysteresis",
                "in [0, 0.5]", transfer.hysteresis);
   ResolvePhysicsOptions(f.physics, f.sim);
-  if (f.rate == 100) c.cycle_s = 0.01;  // checked with the balance flags below
-  const double steps_per_cycle = c.cycle_s / f.sim.dt;
-  RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
-               "a divisor of the " + std::to_string(c.cycle_s).substr(0, 4) + " s control period",
-               f.sim.dt);
   f.run.kind = ChooseBetween("--controller", f.controller, "paper", "balance")
                    ? ControllerKind::kPaper
                    : ControllerKind::kBalance;
   ResolveBalance(f);
+  const double steps_per_cycle = c.cycle_s / f.sim.dt;
+  RequireInput(std::abs(steps_per_cycle - std::round(steps_per_cycle)) < 1e-9, "--dt",
+               "a divisor of the " + std::to_string(c.cycle_s).substr(0, 4) + " s control period",
+               f.sim.dt);
   for (const std::string& text : f.pushes) f.sim.pushes.push_back(sim::ParsePush(text, "--push"));
   f.sim.seed = ParseSeed(f.seed);
   f.outputs.progress = !f.quiet && isatty(STDERR_FILENO);

@@ -106,7 +106,8 @@ WalkSummary RunWalk(const RunSettings& run, const sim::SimOptions& sim_options,
   loop.Add(log);
   std::optional<BalanceObserver> balance_log;
   if (walker.balance) loop.Add(balance_log.emplace(*publisher, *walker.balance));
-  StatisticsObserver statistics(walker.plan ? walker.plan->SampleCount(cycle) : 0);
+  StatisticsObserver statistics(walker.plan ? walker.plan->SampleCount(cycle)
+                                            : walker.balance->NominalCycles());
   loop.Add(statistics);
   std::optional<VideoObserver> video;  // a missing ffmpeg stops here, before the walk
   if (outputs.video) {

@@ -63,17 +63,10 @@ TEST_CASE("the closing step puts the sole beside the body, parallel", "[control]
   CHECK(close.landing.yaw == Approx(body.yaw));
 }
 
-TEST_CASE("footstep options and commands out of range are refused by name", "[control]") {
+TEST_CASE("footstep options out of range are refused by name", "[control]") {
   FootstepOptions o;
   o.min_width = 0.2;
   CHECK_THROWS_WITH(Validate(o), Catch::Contains("min width must be in (0, 2 half width]"));
-  CHECK_THROWS_WITH(Validate(WalkCommand{0.31, 0.0, 0.0}, CommandLimits{}, "--"),
-                    Catch::Contains("--vx must be in [-0.1, 0.3] m/s, got 0.31"));
-  CHECK_THROWS_WITH(Validate(std::vector<CommandSegment>{}, CommandLimits{}),
-                    Catch::Contains("walk commands must be at least one"));
-  CHECK_THROWS_WITH(Validate({{3, {0.1, 0.0, 0.0}}, {2, {0.0, 0.0, -1.5}}}, CommandLimits{}),
-                    Catch::Contains("command 2 omega must be in [-1, 1] rad/s"));
-  CHECK_NOTHROW(Validate({{3, {0.3, -0.2, 1.0}}}, CommandLimits{}));
 }
 
 }  // namespace

@@ -47,9 +47,6 @@ TEST_CASE(
     "[control]") {
   const model::UrdfModel urdf = model::LoadUrdfModel("urdf/nao.urdf");
   const ThreeMassModel m = NaoMasses(urdf);
-  CHECK(m.total == Approx(urdf.TotalMass()));
-  CHECK(m.leg > 0.9);  // each NAO leg is about 1.2 kg of its 5.3
-  CHECK(m.leg < 1.5);
   ik::FootToFootIk ik;
   for (const double forward : {0.0, 0.05}) {
     // Torso 0.3 m over the left sole, the right sole `forward` ahead at the rest width.

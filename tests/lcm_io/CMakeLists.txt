@@ -1,5 +1,6 @@
 naowalk_module_test(lcm_io
   SOURCES
+    balance_message_test.cpp
     cycle_messages_test.cpp
     fan_out_publisher_test.cpp
     lcm_publisher_test.cpp

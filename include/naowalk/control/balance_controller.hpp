@@ -77,6 +77,8 @@ class BalanceController final : public CycleController {
 
   // sqrt(g / torso_height), 1/s: the LIPM's (and the capture point's) omega.
   double Omega() const { return omega_; }
+  // Cycles the walk takes when every swing lasts its time (steps, start, stop): a size to reserve.
+  int NominalCycles() const;
   // Steps of the walk: the scripted ones and the closing step.
   int StepCount() const { return step_count_; }
   // Every sole placement so far: the two start soles, then each landing as it was put down.
