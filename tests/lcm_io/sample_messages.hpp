@@ -158,6 +158,7 @@ inline sim_truth_t SampleTruth(std::mt19937_64& rng, std::int64_t utime) {
   FillUniform(rng, msg.q_W_imu, -1.0, 1.0);
   FillUniform(rng, msg.omega_imu, -5.0, 5.0);
   FillUniform(rng, msg.specific_force_imu, -20.0, 20.0);
+  FillUniform(rng, msg.push_force_W, -20.0, 20.0);
   return msg;
 }
 
