@@ -12,16 +12,19 @@ namespace {
 
 using Field = double control::BalanceOptions::*;
 using StepField = double control::FootstepOptions::*;
+using ChangeField = double control::WalkCommand::*;
 
-// A settable field: of the options themselves or of their footstep planner's.
+// A settable field: of the options themselves, of their footstep planner's or of the command's
+// largest change per step.
 struct Setting {
   const char* name;
   Field field = nullptr;
   StepField step_field = nullptr;
+  ChangeField change_field = nullptr;
 };
 
 // Timing, shape and feedback (not the script, limits or masses).
-constexpr std::array<Setting, 26> kSettings{{
+constexpr std::array<Setting, 29> kSettings{{
     {"double_support_s", &control::BalanceOptions::double_support_s},
     {"torso_height", &control::BalanceOptions::torso_height},
     {"step_height", &control::BalanceOptions::step_height},
@@ -48,6 +51,9 @@ constexpr std::array<Setting, 26> kSettings{{
     {"max_sideways", nullptr, &control::FootstepOptions::max_sideways},
     {"max_turn", nullptr, &control::FootstepOptions::max_turn},
     {"min_width", nullptr, &control::FootstepOptions::min_width},
+    {"step_change_vx", nullptr, nullptr, &control::WalkCommand::vx},
+    {"step_change_vy", nullptr, nullptr, &control::WalkCommand::vy},
+    {"step_change_omega", nullptr, nullptr, &control::WalkCommand::omega},
 }};
 
 const Setting* SettingOf(const std::string& key) {
@@ -88,8 +94,9 @@ void ApplyBalanceSetting(control::BalanceOptions& options, const std::string& te
   if (value.empty() || *end != '\0') {
     throw InputError(where + "must be a number, got '" + value + "'");
   }
-  double& target =
-      setting->field != nullptr ? options.*(setting->field) : options.steps.*(setting->step_field);
+  double& target = setting->field != nullptr        ? options.*(setting->field)
+                   : setting->step_field != nullptr ? options.steps.*(setting->step_field)
+                                                    : options.step_change.*(setting->change_field);
   target = number;
   try {
     control::Validate(options);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -100,23 +101,48 @@ TEST_CASE(
     CHECK(std::any_of(balance.begin(), balance.end(),
                       [](const naowalk::balance_state_t& b) { return b.num_planned >= 3; }));
     // Each new support sole is placed from the last one where the encoders put the landed sole:
-    // the step between them is the true soles' step within the drives' play (nao) or exactly.
+    // seen from the old sole (the plan's heading for it against its true one), the step is the
+    // true soles' step within the drives' play (nao) or exactly. The heading itself drifts: the
+    // support sole turns on the floor under the swing, which the encoders cannot see.
     int exchanges = 0;
-    double worst = 0.0;
+    double worst = 0.0, heading_drift = 0.0;
     for (std::size_t i = 1; i < balance.size(); ++i) {
       const double* now = balance[i].support_W;
       const double* before = balance[i - 1].support_W;
       if (now[0] == before[0] && now[1] == before[1] && now[2] == before[2]) continue;
       ++exchanges;
       const int foot = states[i].support_foot, other = states[i - 1].support_foot;
-      const naowalk::Vec2 step(now[0] - before[0], now[1] - before[1]);
-      const naowalk::Vec2 true_step(truth[i].p_W_sole[foot][0] - truth[i].p_W_sole[other][0],
-                                    truth[i].p_W_sole[foot][1] - truth[i].p_W_sole[other][1]);
+      const double* q = truth[i].q_W_sole[other];
+      const double true_yaw =
+          std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+      const naowalk::Vec2 step = from_sole(now[0], now[1], before[0], before[1], before[2]);
+      const naowalk::Vec2 true_step =
+          from_sole(truth[i].p_W_sole[foot][0], truth[i].p_W_sole[foot][1],
+                    truth[i].p_W_sole[other][0], truth[i].p_W_sole[other][1], true_yaw);
       worst = std::max(worst, (step - true_step).norm());
+      heading_drift =
+          std::max(heading_drift, std::abs(std::remainder(before[2] - true_yaw, 2 * M_PI)));
     }
-    INFO("steps placed against the true soles: largest error " << worst << " m");
+    INFO("steps placed against the true soles: largest error " << worst << " m, heading drift "
+                                                               << heading_drift << " rad");
     CHECK(exchanges == 11);
-    CHECK(worst < (robot == "nao" ? 0.008 : 0.002));
+    CHECK(worst < (robot == "nao" ? 0.005 : 0.002));
+    CHECK(heading_drift < (robot == "nao" ? 0.1 : 0.02));
+  }
+}
+
+TEST_CASE("Balance walk forward at 0.3 m/s on both robots: 12 steps, no fall, above 0.22 m/s",
+          "[walk]") {
+  // The ramps from rest (3 steps) and back (2) included: 0.243 m/s (nao) and 0.255 m/s (ideal).
+  for (const std::string robot : {"nao", "ideal"}) {
+    TempDir dir("balance-fast-" + robot);
+    const Run run = Naowalk(dir, Balance(dir, "--robot " + robot + " --vx 0.3 --steps 12"));
+    INFO(robot << ": " << run.err);
+    REQUIRE(run.exit_code == 0);
+    const std::string summary = ReadText(dir.File("summary.json"));
+    CHECK(JsonNumber(summary, "fell") == 0.0);
+    CHECK(JsonNumber(summary, "steps_completed") == 13);
+    CHECK(JsonNumber(summary, "speed_mps") > 0.22);
   }
 }
 
@@ -327,6 +353,24 @@ TEST_CASE("A [balance] table in --config sets the settings by name; bad keys and
                                "[balance]\ngyro_pitch_gain = 0\n"
                                "gyro_roll_gain = 0.0\n")) == 0.0);
 
+  // The forward command's ramp: from rest by step_change_vx per step, so the commands of a walk
+  // at 0.3 m/s are the multiples of it up to 0.3.
+  const auto forward_commands = [&](const std::string& args) {
+    const Run run = Naowalk(dir, WalkArgs(dir, args + " --vx 0.3 --steps 6"));
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    using namespace naowalk::lcm_io;
+    std::set<double> commands;
+    for (const auto& b : DecodeChannel<naowalk::balance_state_t>(ReadLog(dir.File("walk.lcmlog")),
+                                                                 kBalanceChannel)) {
+      commands.insert(std::round(b.command[0] * 1000.0) / 1000.0);
+    }
+    return commands;
+  };
+  CHECK(forward_commands(write("ramp.toml", "")) == std::set<double>{0.1, 0.2, 0.3});
+  CHECK(forward_commands(write("slow-ramp.toml", "[balance]\nstep_change_vx = 0.15\n")) ==
+        std::set<double>{0.15, 0.3});
+
   const Run unknown =
       Naowalk(dir, WalkArgs(dir, write("unknown.toml", "[balance]\nstep_gian = 1\n")));
   CHECK(unknown.exit_code == 2);
@@ -341,6 +385,8 @@ TEST_CASE("A [balance] table in --config sets the settings by name; bad keys and
        "[balance] double_support_s: double support must be in [0, 0.125]"},
       {write("width.toml", "[balance]\nmin_width = 0.2\n"),
        "[balance] min_width: min width must be in (0, 2 half width], got 0.2"},
+      {write("ramp-range.toml", "[balance]\nstep_change_omega = 0\n"),
+       "[balance] step_change_omega: step change omega must be in [0.001, 5]"},
       {write("type.toml", "[balance]\ntouchdown_load = \"half\"\n"),
        "[balance] touchdown_load must be a number, got string"},
       {"--controller balance --balance step_gain", "--balance must be KEY=VALUE"},

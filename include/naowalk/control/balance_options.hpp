@@ -18,8 +18,10 @@ struct BalanceOptions {
   FootstepOptions steps{};         // step period 0.25 s: the cadence of every fast NAO walk
   double double_support_s = 0.03;  // s of each step with both soles down (most NAO walks use ~0)
   // The command changes by at most this much per step, from rest at the start and to rest at
-  // the end (about 0.2 m/s^2 and 1 rad/s^2 at 0.25 s steps: NAO walks ramp their speed up).
-  WalkCommand step_change{0.05, 0.05, 0.25};
+  // the end: NAO walks ramp their speed up. Forward 0.1 m/s per 0.25 s step is 0.4 m/s^2, which
+  // the LIPM (eq. 14) carries with the ZMP a * zc / g = 12 mm from the CoM, far inside the front
+  // FSRs 70 mm ahead of the ankle; sideways 0.05 m/s (0.2 m/s^2), turning 0.25 rad/s (1 rad/s^2).
+  WalkCommand step_change{0.1, 0.05, 0.25};
   ThreeMassModel masses{};     // the robot's (the app takes them from the URDF)
   double torso_height = 0.30;  // m, the cart's height (the paper's zc; hips about 0.215 m)
   double step_height = 0.02;   // m, swing sole's peak lift (NAO walks lift 1.5-2.5 cm)
