@@ -32,7 +32,7 @@ struct CycleRecord {
   ImuReading imu;                            // the torso IMU, read with the encoders
   ik::IkResult ik{};                         // this cycle's solve
   PoseErrors ik_errors;                      // FK of the solution vs p_d
-  bool ik_ok = false;                        // solution within ControllerOptions::accept: sent
+  bool ik_ok = false;                        // converged or within ControllerOptions::accept: sent
   kinematics::FootToFootPoses measured_fk;   // FK of q_measured: torso and swing as measured
   FsrForces fsr = FsrForces::Zero();         // N
   std::array<Vec3, kFsrCount> sensor_positions_S{};  // sensors placed by FK (Algorithm 4), m
