@@ -29,14 +29,14 @@ endif()
 
 # AddressSanitizer and UndefinedBehaviorSanitizer over everything built here (tools/test
 # --sanitize, its own build folder). Any UB report stops the binary. Debug information is line
-# tables only (-g1 after RelWithDebInfo's -g): reports keep file and line, and the build, twice
-# as long as a Release one, takes a sixth less. GCC 12's flow analysis gives false
-# maybe-uninitialized warnings with the sanitizers (inside std::regex), so there that one warning
-# is printed but not an error.
+# tables only (-g1 after RelWithDebInfo's -g): reports keep file and line, and the build takes a
+# sixth less. -O1 after RelWithDebInfo's -O2, as ASan advises: the build takes a third less and
+# the tests run about as fast. GCC 12's flow analysis gives false maybe-uninitialized warnings
+# with the sanitizers (inside std::regex), so there that one warning is printed but not an error.
 option(NAOWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(NAOWALK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g1)
+                      -fno-omit-frame-pointer -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
   list(APPEND NAOWALK_WARNINGS -Wno-error=maybe-uninitialized)
 endif()
