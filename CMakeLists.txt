@@ -30,9 +30,12 @@ endif()
 # AddressSanitizer and UndefinedBehaviorSanitizer over everything built here (tools/test
 # --sanitize, its own build folder). Any UB report stops the binary. Debug information is line
 # tables only (-g1 after RelWithDebInfo's -g): reports keep file and line, and the build takes a
-# sixth less. -O1 after RelWithDebInfo's -O2, as ASan advises: the build takes a third less and
-# the tests run about as fast. GCC 12's flow analysis gives false maybe-uninitialized warnings
-# with the sanitizers (inside std::regex), so there that one warning is printed but not an error.
+# sixth less. -O1 after RelWithDebInfo's -O2, as ASan advises, and precompiled headers
+# (naowalk_precompile below): naowalk_sanitize_tests builds in 8.1 min instead of 14.9 on two
+# cores, and its tests run as fast (225 s and 221 s). A precompiled header GCC cannot use is an
+# error there (CMake's -Winvalid-pch with -Werror), not a silent full parse. GCC 12's flow
+# analysis gives false maybe-uninitialized warnings with the sanitizers (inside std::regex), so
+# there that one warning is printed but not an error.
 option(NAOWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(NAOWALK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
@@ -62,6 +65,44 @@ enable_testing()
 find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
 add_library(naowalk_catch_main STATIC tests/catch_main.cpp)
 target_include_directories(naowalk_catch_main PUBLIC ${CATCH2_INCLUDE_DIR} ${CMAKE_SOURCE_DIR}/tests)
+# The sanitizer build parses Eigen, the common standard headers and (in the tests) Catch2 once
+# per target set instead of once per file: precompiled headers for the modules and executables
+# (src) and for the module tests (test), each built by its own target (naowalk_pch_<kind>) and
+# reused by the others. GCC takes one only with the same flags: lcm's carry -pthread
+# (_REENTRANT), so the targets linking lcm_io or the LCM types get a copy built with it
+# (naowalk_pch_<kind>_pthread). Only there: the normal build compiles each file on its own
+# includes, so a missing include still fails.
+# naowalk_precompile(TARGET src|test), after TARGET's target_link_libraries: TARGET reuses one.
+if(NAOWALK_SANITIZE)
+  set(pch_std <algorithm> <array> <cmath> <cstdint> <filesystem> <fstream> <memory> <numbers>
+              <optional> <span> <sstream> <string> <string_view> <vector> <Eigen/Core>
+              <Eigen/Geometry>)
+  file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/naowalk_pch.cpp CONTENT "")
+  foreach(pch src test src_pthread test_pthread)
+    add_library(naowalk_pch_${pch} OBJECT ${CMAKE_BINARY_DIR}/naowalk_pch.cpp)
+    target_link_libraries(naowalk_pch_${pch} PRIVATE Eigen3::Eigen)
+    target_compile_options(naowalk_pch_${pch} PRIVATE ${NAOWALK_WARNINGS})
+    if(pch MATCHES "^test")
+      target_include_directories(naowalk_pch_${pch} PRIVATE ${CATCH2_INCLUDE_DIR})
+      target_precompile_headers(naowalk_pch_${pch} PRIVATE <catch2/catch.hpp> ${pch_std})
+    else()
+      target_precompile_headers(naowalk_pch_${pch} PRIVATE ${pch_std})
+    endif()
+    if(pch MATCHES "_pthread$")
+      target_compile_options(naowalk_pch_${pch} PRIVATE -pthread)
+    endif()
+  endforeach()
+endif()
+function(naowalk_precompile target kind)
+  if(NAOWALK_SANITIZE)
+    get_target_property(links ${target} LINK_LIBRARIES)
+    if(naowalk_lcm_io IN_LIST links OR naowalk_lcmtypes IN_LIST links)
+      string(APPEND kind _pthread)
+    endif()
+    target_precompile_headers(${target} REUSE_FROM naowalk_pch_${kind})
+  endif()
+endfunction()
+
 # Replaces global operator new in the binaries that link it (tests/allocation_counter.hpp).
 add_library(naowalk_allocation_counter STATIC tests/allocation_counter.cpp)
 target_include_directories(naowalk_allocation_counter PUBLIC ${CMAKE_SOURCE_DIR}/tests)
@@ -84,6 +125,7 @@ function(naowalk_module name)
   target_include_directories(naowalk_${name} PUBLIC ${view})
   target_compile_options(naowalk_${name} PRIVATE ${NAOWALK_WARNINGS})
   target_link_libraries(naowalk_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  naowalk_precompile(naowalk_${name} src)
   set_property(GLOBAL PROPERTY NAOWALK_${name}_PUBLIC ${ARG_PUBLIC})
   set_property(GLOBAL PROPERTY NAOWALK_${name}_PRIVATE ${ARG_PRIVATE})
 endfunction()
@@ -104,6 +146,7 @@ function(naowalk_module_test name)
   add_executable(test_${name} ${ARG_SOURCES})
   target_compile_options(test_${name} PRIVATE ${NAOWALK_WARNINGS})
   target_link_libraries(test_${name} PRIVATE naowalk_catch_main ${ARG_DEPS})
+  naowalk_precompile(test_${name} test)
   add_test(NAME test_${name} COMMAND test_${name} --durations yes ${NAOWALK_TEST_FILTER}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(test_${name} PROPERTIES LABELS "${name};${ARG_LABELS};sanitize")

@@ -8,6 +8,7 @@ add_executable(naowalk ${NAOWALK_APP_SOURCES})
 target_compile_options(naowalk PRIVATE ${NAOWALK_WARNINGS})
 target_link_libraries(naowalk PRIVATE ${NAOWALK_APP_LINKS} CLI11::CLI11 tomlplusplus::tomlplusplus)
 set_property(GLOBAL PROPERTY NAOWALK_app_PRIVATE ${NAOWALK_APP_LINKS})
+naowalk_precompile(naowalk src)
 target_compile_definitions(naowalk PRIVATE NAOWALK_VERSION="${PROJECT_VERSION}")
 set_target_properties(naowalk PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The data folder as seen from the executable's, for an installed naowalk (data_file.hpp).
