@@ -20,6 +20,11 @@ grep -q "^fell: no" "$tmp/stand.txt" || fail "stand: $(cat "$tmp/stand.txt")"
 grep -q '"fell": false' "$tmp/out/stand.json" || fail "stand.json: fell"
 grep -q '"duration_s": 0.5,' "$tmp/out/stand.json" || fail "stand.json: duration"
 
+# What draws nothing loads no OSMesa (nor the LLVM it brings): the loader's list of files.
+LD_DEBUG=files "$naowalk" stand --duration 0.2 --out "$tmp/loaded" >/dev/null 2>"$tmp/loaded.txt"
+grep -q "file=libBulletDynamics" "$tmp/loaded.txt" || fail "LD_DEBUG=files lists no Bullet"
+if grep -q "libOSMesa" "$tmp/loaded.txt"; then fail "stand loads libOSMesa"; fi
+
 "$naowalk" stand --duration 0.5 --solver bullet --solver-iterations 30 --friction 0.5 --dt 0.0005 \
   --out "$tmp/bullet" >"$tmp/bullet.txt"
 grep -q "^stand: 0.500 s simulated, 0.5 ms steps, bullet solver, 30 iterations, friction 0.5$" \
