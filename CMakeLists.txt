@@ -134,22 +134,36 @@ endfunction()
 # builds what they run.
 add_custom_target(naowalk_sanitize_tests)
 
-# naowalk_module_test(NAME SOURCES... [DEPS targets...] [LABELS labels...])
+# naowalk_module_test(NAME SOURCES... [DEPS targets...] [LABELS labels...] [PER_FILE])
 # One Catch2 executable per module, registered with ctest as test_<name>, part of the sanitizer
 # run. Test cases tagged [slow] (minutes under the sanitizers, no code path of their own) are
-# left out of the sanitizer run.
+# left out of the sanitizer run. PER_FILE: one ctest test per source file instead,
+# test_<name>_<file> (Catch2's file-name tags, -#), so ctest -j runs a long suite's files side
+# by side.
 if(NAOWALK_SANITIZE)
   set(NAOWALK_TEST_FILTER "~[slow]")
 endif()
 function(naowalk_module_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "PER_FILE" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(test_${name} ${ARG_SOURCES})
   target_compile_options(test_${name} PRIVATE ${NAOWALK_WARNINGS})
   target_link_libraries(test_${name} PRIVATE naowalk_catch_main ${ARG_DEPS})
   naowalk_precompile(test_${name} test)
-  add_test(NAME test_${name} COMMAND test_${name} --durations yes ${NAOWALK_TEST_FILTER}
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(test_${name} PROPERTIES LABELS "${name};${ARG_LABELS};sanitize")
+  set(tests)
+  if(ARG_PER_FILE)
+    foreach(source ${ARG_SOURCES})
+      get_filename_component(stem ${source} NAME_WE)
+      add_test(NAME test_${name}_${stem}
+               COMMAND test_${name} --durations yes "-#" "[#${stem}]${NAOWALK_TEST_FILTER}"
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      list(APPEND tests test_${name}_${stem})
+    endforeach()
+  else()
+    add_test(NAME test_${name} COMMAND test_${name} --durations yes ${NAOWALK_TEST_FILTER}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set(tests test_${name})
+  endif()
+  set_tests_properties(${tests} PROPERTIES LABELS "${name};${ARG_LABELS};sanitize")
   add_dependencies(naowalk_sanitize_tests test_${name})
 endfunction()
 

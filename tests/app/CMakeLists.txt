@@ -17,7 +17,12 @@ target_compile_definitions(test_app PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
 add_dependencies(test_app naowalk)
 
 # `naowalk walk` end to end (Catch2 running the built executable): tag and label "walk".
-naowalk_module_test(walk SOURCES walk_command_test.cpp balance_walk_test.cpp walk_video_end_test.cpp DEPS naowalk_lcm_io naowalk_render LABELS app)
+# One ctest test per file (test_walk_<file>): the walks are most of the sanitizer run's time.
+naowalk_module_test(walk SOURCES walk_command_test.cpp balance_walk_test.cpp walk_video_end_test.cpp
+                    DEPS naowalk_lcm_io naowalk_render LABELS app PER_FILE)
+# The longest first (ctest's cost, where it has no times of its own yet): 150 s and 100 s of the
+# sanitizer run, against a minute for any other test.
+set_tests_properties(test_walk_walk_command_test test_walk_balance_walk_test PROPERTIES COST 100)
 target_include_directories(test_walk PRIVATE ${CMAKE_SOURCE_DIR}/tests/render)
 target_compile_definitions(test_walk PRIVATE NAOWALK_EXE="$<TARGET_FILE:naowalk>"
                                              NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
