@@ -35,11 +35,13 @@ std::string Balance(const TempDir& dir, const std::string& extra) {
   return WalkArgs(dir, "--controller balance --timing off " + extra);
 }
 
-// The torso's heading in the world from a truth message, rad.
-double Heading(const naowalk::sim_truth_t& t) {
-  const double w = t.q_W_torso[0], x = t.q_W_torso[1], y = t.q_W_torso[2], z = t.q_W_torso[3];
-  return std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+// The yaw of a logged quaternion (w, x, y, z), rad.
+double Yaw(const double* q) {
+  return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
 }
+
+// The torso's heading in the world from a truth message, rad.
+double Heading(const naowalk::sim_truth_t& t) { return Yaw(t.q_W_torso); }
 
 TEST_CASE(
     "Balance walk forward on both robots: no fall, the distance commanded, estimates logged "
@@ -82,9 +84,7 @@ TEST_CASE(
       const naowalk::balance_state_t& b = balance[i];
       const naowalk::sim_truth_t& t = truth[i];
       const int foot = states[i].support_foot;
-      const double* q = t.q_W_sole[foot];
-      const double sole_yaw =
-          std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+      const double sole_yaw = Yaw(t.q_W_sole[foot]);
       const naowalk::Vec2 estimated = from_sole(b.torso_estimate_W[0], b.torso_estimate_W[1],
                                                 b.support_W[0], b.support_W[1], b.support_W[2]);
       const naowalk::Vec2 true_torso = from_sole(
@@ -112,9 +112,7 @@ TEST_CASE(
       if (now[0] == before[0] && now[1] == before[1] && now[2] == before[2]) continue;
       ++exchanges;
       const int foot = states[i].support_foot, other = states[i - 1].support_foot;
-      const double* q = truth[i].q_W_sole[other];
-      const double true_yaw =
-          std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+      const double true_yaw = Yaw(truth[i].q_W_sole[other]);
       const naowalk::Vec2 step = from_sole(now[0], now[1], before[0], before[1], before[2]);
       const naowalk::Vec2 true_step =
           from_sole(truth[i].p_W_sole[foot][0], truth[i].p_W_sole[foot][1],
