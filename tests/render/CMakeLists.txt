@@ -8,6 +8,7 @@ naowalk_module_test(render
     image_test.cpp
     frame_schedule_test.cpp
     offscreen_renderer_test.cpp
+    osmesa_api_test.cpp
     png_writer_test.cpp
     primitive_meshes_test.cpp
     render_options_test.cpp
@@ -20,3 +21,5 @@ naowalk_module_test(render
   DEPS naowalk_render)
 # The NAO model of the source tree for the robot scenes.
 target_compile_definitions(test_render PRIVATE NAOWALK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The module's own loader of libOSMesa (src/render/osmesa_api.hpp).
+target_include_directories(test_render PRIVATE ${CMAKE_SOURCE_DIR}/src/render)
